@@ -1,0 +1,184 @@
+// CpuScene: everything a scene file (or the default-scene generator) produces, in memory, before any GPU
+// upload. This module never includes Vulkan. Invariants (established by every producer, checked by
+// validateScene): every index is < the primitive's vertexCount; every material/texture/image/sampler
+// index is -1 or in range; positions, lights and transforms are finite; instances are flattened in world space.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shared/scene_types.h"
+
+namespace salamander::scene {
+
+using shared::Vertex;
+
+struct Bounds {
+  glm::vec3 minimum{1e30f};
+  glm::vec3 maximum{-1e30f};
+  [[nodiscard]] bool valid() const { return minimum.x <= maximum.x; }
+  void extend(const glm::vec3& point) {
+    minimum = glm::min(minimum, point);
+    maximum = glm::max(maximum, point);
+  }
+  void extend(const Bounds& other) {
+    if (other.valid()) { extend(other.minimum); extend(other.maximum); }
+  }
+  [[nodiscard]] glm::vec3 center() const { return (minimum + maximum) * 0.5f; }
+  [[nodiscard]] float radius() const { return glm::length(maximum - minimum) * 0.5f; }
+  [[nodiscard]] Bounds transformed(const glm::mat4& transform) const;
+};
+
+enum class AlphaMode : std::uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
+
+// A decoded image, always RGBA8. Whether it is sRGB or linear depends on the material slot that uses it
+// (base colour and emissive are sRGB, the rest linear); the uploader picks the Vulkan format from usage.
+struct Image {
+  std::string name;  // file name or "image N"
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::vector<std::uint8_t> rgba8;
+  bool isFallback = false;  // true when the file was missing/undecodable and a checker was substituted
+};
+
+enum class Filter : std::uint8_t { Nearest, Linear };
+enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+
+struct Sampler {
+  Filter magFilter = Filter::Linear;
+  Filter minFilter = Filter::Linear;
+  Filter mipmapFilter = Filter::Linear;
+  bool useMipmaps = true;  // false for glTF minFilter NEAREST/LINEAR (no mip filtering)
+  Wrap wrapS = Wrap::Repeat;
+  Wrap wrapT = Wrap::Repeat;
+};
+
+struct Texture {
+  int image = -1;
+  int sampler = -1;  // -1: the default sampler (linear, repeat, mipmapped)
+};
+
+struct TextureTransform {
+  glm::vec2 offset{0.0f};
+  glm::vec2 scale{1.0f};
+  float rotation = 0.0f;
+  [[nodiscard]] glm::mat3 matrix() const;  // translation * rotation * scale, as KHR_texture_transform defines
+};
+
+struct TextureSlot {
+  int texture = -1;  // index into CpuScene::textures, -1 = none
+  int texCoord = 0;  // 0 or 1
+  TextureTransform transform;
+};
+
+struct Material {
+  std::string name;
+  glm::vec4 baseColorFactor{1.0f};
+  float metallicFactor = 1.0f;
+  float roughnessFactor = 1.0f;
+  glm::vec3 emissiveFactor{0.0f};
+  float emissiveStrength = 1.0f;  // KHR_materials_emissive_strength
+  float normalScale = 1.0f;
+  float occlusionStrength = 1.0f;
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;
+  bool doubleSided = false;
+  TextureSlot baseColor;
+  TextureSlot metallicRoughness;  // glTF: roughness in G, metallic in B
+  TextureSlot normal;
+  TextureSlot occlusion;  // R channel
+  TextureSlot emissive;
+};
+
+// A triangle list inside the global vertex/index arrays. Indices are relative to vertexOffset.
+struct Primitive {
+  std::uint32_t firstIndex = 0;
+  std::uint32_t indexCount = 0;
+  std::uint32_t vertexOffset = 0;
+  std::uint32_t vertexCount = 0;
+  int material = -1;  // -1: the default material (glTF spec: white, metallic 1, roughness 1)
+  Bounds bounds;      // object space
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<Primitive> primitives;
+};
+
+struct Node {
+  std::string name;
+  glm::mat4 local{1.0f};
+  glm::mat4 world{1.0f};
+  int mesh = -1;
+  int camera = -1;
+  int light = -1;
+  std::vector<int> children;
+};
+
+// One mesh placed in the world: what the passes draw.
+struct MeshInstance {
+  int mesh = -1;
+  int node = -1;
+  glm::mat4 world{1.0f};
+  bool mirrored = false;  // determinant of world < 0: front faces wind the other way
+};
+
+enum class LightType : std::uint8_t { Directional, Point, Spot };
+
+// A punctual light in world space (KHR_lights_punctual units: lux for directional, candela otherwise).
+struct Light {
+  std::string name;
+  LightType type = LightType::Point;
+  glm::vec3 color{1.0f};
+  float intensity = 1.0f;
+  float range = 0.0f;  // 0 = infinite
+  float innerConeAngle = 0.0f;
+  float outerConeAngle = 0.7853982f;
+  glm::vec3 position{0.0f};
+  glm::vec3 direction{0.0f, 0.0f, -1.0f};  // the way the light shines
+};
+
+struct Camera {
+  std::string name;
+  float yfov = 0.7853982f;  // radians
+  float aspectRatio = 0.0f;  // 0: use the viewport's
+  float znear = 0.05f;
+  float zfar = 0.0f;  // 0: infinite / choose from the scene bounds
+  glm::mat4 world{1.0f};  // camera-to-world; the camera looks down its local -Z
+};
+
+struct LoadTimings {
+  double parseMs = 0.0;
+  double decodeMs = 0.0;
+  double processMs = 0.0;  // tangents, normals, flattening
+};
+
+struct CpuScene {
+  std::string name;
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> indices;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  std::vector<Image> images;
+  std::vector<Sampler> samplers;
+  std::vector<Node> nodes;
+  std::vector<int> rootNodes;
+  std::vector<MeshInstance> instances;
+  std::vector<Light> lights;
+  std::vector<Camera> cameras;
+  Bounds bounds;  // world space, over all instances
+  LoadTimings timings;
+  std::vector<std::string> warnings;
+
+  [[nodiscard]] std::size_t primitiveCount() const;  // over meshes (not instances)
+  [[nodiscard]] std::size_t triangleCount() const;   // over instances, as drawn
+};
+
+// Checks the invariants stated at the top of this file; used by tests and after loading.
+[[nodiscard]] bool validateScene(const CpuScene& scene, std::string* problem);
+
+}  // namespace salamander::scene

@@ -1,0 +1,21 @@
+// glTF 2.0 (.gltf, .glb, embedded data URIs, Draco, WebP) -> CpuScene. Never includes Vulkan.
+// Expected failures (missing file, malformed JSON, out-of-range accessors, unsupported required
+// extensions, ...) come back as an Error naming the file and the problem; missing or undecodable textures
+// become a magenta/black checker with one warning in CpuScene::warnings.
+#pragma once
+
+#include <filesystem>
+
+#include "core/result.h"
+#include "scene/cpu_scene.h"
+
+namespace salamander::scene {
+
+struct GltfLoadOptions {
+  unsigned decodeThreads = 0;  // 0: std::thread::hardware_concurrency()
+  int sceneIndex = -1;         // -1: the file's default scene (or scene 0)
+};
+
+Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
+
+}  // namespace salamander::scene
