@@ -28,6 +28,7 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 
 add_library(salamander_warnings INTERFACE)
 target_compile_options(salamander_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
+  -Wno-missing-field-initializers  # designated initializers zero the rest on purpose
   $<$<BOOL:${SALAMANDER_WERROR}>:-Werror>)
 
 add_library(salamander_sanitize INTERFACE)
@@ -57,6 +58,7 @@ target_link_libraries(salamander_scene PUBLIC salamander_core PRIVATE draco::dra
 file(GLOB_RECURSE GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp src/frame/*.cpp)
 add_library(salamander_gpu STATIC ${GPU_SOURCES})
 target_link_libraries(salamander_gpu PUBLIC salamander_core Vulkan::Vulkan)
+target_compile_definitions(salamander_gpu PRIVATE SALAMANDER_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
 
 # --- render (2 UPLOAD, 3 FRAME, 4 OUTPUT): upload, passes, renderer, output, stats, ui.
 set(IMGUI_BACKENDS /usr/share/doc/libimgui-dev/examples/backends)
@@ -66,16 +68,16 @@ add_library(salamander_render STATIC ${RENDER_SOURCES}
   ${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_vulkan.cpp)
 set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS}/imgui_impl_vulkan.cpp
   PROPERTIES COMPILE_OPTIONS "-w")
-target_include_directories(salamander_render PUBLIC /usr/include/imgui /usr/include/stb)
+target_include_directories(salamander_render PUBLIC /usr/include/imgui /usr/include/imgui/backends /usr/include/stb)
 target_link_libraries(salamander_render PUBLIC salamander_gpu salamander_scene glfw imgui)
 
 salamander_add_shaders(salamander_shaders ${CMAKE_SOURCE_DIR}/src/passes ${CMAKE_BINARY_DIR}/shaders)
 add_dependencies(salamander_render salamander_shaders)
-target_compile_definitions(salamander_render PUBLIC SALAMANDER_SHADER_DIR="${CMAKE_BINARY_DIR}/shaders")
 
 # --- app: CLI -> load -> upload -> frame loop -> present or readback.
 file(GLOB_RECURSE APP_SOURCES CONFIGURE_DEPENDS app/*.cpp)
 add_executable(salamander ${APP_SOURCES})
+target_include_directories(salamander PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(salamander PRIVATE salamander_render CLI11::CLI11 benchmark::benchmark)
 
 enable_testing()

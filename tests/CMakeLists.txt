@@ -19,7 +19,8 @@ set(GPU_TEST_ENVIRONMENT "VK_DRIVER_FILES=${LAVAPIPE_ICD}" "LP_NUM_THREADS=2")
 
 file(GLOB GPU_TEST_SOURCES CONFIGURE_DEPENDS gpu/*.cpp)
 if(GPU_TEST_SOURCES)
-  add_executable(gpu_tests ${GPU_TEST_SOURCES} support/test_paths.cpp support/gpu_test_support.cpp)
+  add_executable(gpu_tests ${GPU_TEST_SOURCES} support/test_paths.cpp support/gpu_test_support.cpp
+    support/render_helpers.cpp)
   target_include_directories(gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(gpu_tests PRIVATE salamander_render GTest::gtest_main)
   target_compile_definitions(gpu_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"

@@ -7,11 +7,25 @@
 // Contract: an image's state (layout + last writer's stage/access) is tracked across passes within a graph;
 // an imported image starts in the state given at import and the graph reports its final state so that the
 // owner can carry it into the next frame. Read-after-read needs no barrier unless the layout changes.
+//
+// The rules compile() applies, per resource, in pass order (uses of one resource within a pass are merged
+// into one use first: stages and access are united, layouts must match):
+//   - layout change: a barrier with the transition; src = the last write and every read since it.
+//   - a write after any earlier access (WAW, WAR): a barrier; src = the last write and every read since it.
+//   - a read after a write (RAW): a barrier, unless the write was already made visible to these exact
+//     stages and access types by an earlier barrier (e.g. two passes sampling in the fragment shader share
+//     one barrier, but a compute pass sampling after them needs its own). A layout transition counts as a
+//     write for this purpose.
+//   - read after read with no write in between: no barrier; the readers are remembered so that a later
+//     writer waits for them.
+// Source access masks hold only write bits (reads need no availability operation).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -19,6 +33,10 @@
 namespace salamander::frame {
 
 // How a pass uses a resource. Each value maps to exactly one (layout, stage, access) triple: accessState().
+// Passes must use exactly that layout when they record (rendering attachment info, descriptor image
+// layouts): take it from accessState(use).layout rather than spelling it again. Depth uses the Vulkan 1.2
+// separate depth layouts (DEPTH_ATTACHMENT_OPTIMAL, DEPTH_READ_ONLY_OPTIMAL), so the device must enable
+// VkPhysicalDeviceVulkan12Features::separateDepthStencilLayouts (required to be supported since 1.2).
 enum class Use : std::uint8_t {
   ColorAttachmentWrite,       // COLOR_ATTACHMENT_OPTIMAL, colour output, write (load op clear/dont-care/load)
   ColorAttachmentReadWrite,   // COLOR_ATTACHMENT_OPTIMAL, blending onto existing content
@@ -32,8 +50,8 @@ enum class Use : std::uint8_t {
   StorageReadWriteCompute,    // GENERAL, compute storage read+write
   TransferSource,             // TRANSFER_SRC_OPTIMAL, copy/blit read
   TransferDestination,        // TRANSFER_DST_OPTIMAL, copy/blit/clear write
-  Present,                    // PRESENT_SRC_KHR, for the swapchain image after the last pass
-  // Buffers (layout is ignored):
+  Present,                    // PRESENT_SRC_KHR, no stage/access: the present semaphore signal orders it
+  // Buffers (layout is ignored). TransferSource and TransferDestination are valid for buffers too.
   UniformRead,                // vertex+fragment+compute uniform read
   StorageBufferReadGraphics,  // vertex+fragment storage read
   StorageBufferReadCompute,
@@ -49,6 +67,8 @@ struct AccessState {
 
 AccessState accessState(Use use);
 bool isWrite(Use use);
+bool isValidForImage(Use use);   // every use but the buffer-only ones (UniformRead ... HostRead)
+bool isValidForBuffer(Use use);  // the buffer-only uses plus TransferSource and TransferDestination
 
 // Typed handles: an index into the graph's resource table, valid for one graph.
 struct ImageHandle {
@@ -110,25 +130,33 @@ class RenderGraph {
                RecordFunction record);
 
   // Derives barriers for every pass (idempotent). Aborts with a message naming the pass on a contract
-  // violation (unknown handle, conflicting layouts within a pass).
+  // violation (unknown handle, conflicting layouts within a pass, a buffer use on an image or vice versa).
+  // Declaring anything after compile() requires compiling again before execute().
   void compile();
 
-  // compile() must have run. Records: for each pass, a debug label (when labels are enabled), the timer's
-  // begin, its barriers, its record function, the timer's end.
+  // compile() must have run (checked). Records: for each pass, a debug label (when labels are enabled), the
+  // timer's begin, its barriers, its record function, the timer's end; then finalBarriers(). The timer
+  // begins before the barriers so that the waits and layout transitions a pass needs count towards it.
   void execute(VkCommandBuffer commandBuffer, PassTimer* timer) const;
 
+  // The accessors below check their index, and all but passCount/passName that compile() has run.
   [[nodiscard]] std::size_t passCount() const { return passes_.size(); }
-  [[nodiscard]] const std::string& passName(std::size_t pass) const { return passes_[pass].name; }
-  [[nodiscard]] const PassBarriers& barriersBefore(std::size_t pass) const { return barriers_[pass]; }
-  // Barriers that bring images to the state requested by finalUse(), recorded after the last pass.
-  [[nodiscard]] const PassBarriers& finalBarriers() const { return finalBarriers_; }
-  // The state an imported image is left in after execute() (including finalUse transitions).
+  [[nodiscard]] const std::string& passName(std::size_t pass) const;
+  [[nodiscard]] const PassBarriers& barriersBefore(std::size_t pass) const;
+  // Barriers that bring resources to the state requested by finalUse(), recorded after the last pass.
+  [[nodiscard]] const PassBarriers& finalBarriers() const;
+  // The state an imported resource is left in after execute() (including finalUse transitions), compile()
+  // must have run: the layout, and as stages/access everything a later user must wait for (the last write
+  // and every access since it). Passing it as `initial` to the next frame's import is correct.
   [[nodiscard]] AccessState finalState(ImageHandle image) const;
+  [[nodiscard]] AccessState finalState(BufferHandle buffer) const;
 
-  // Requests that an image end the graph in the state of `use` (e.g. Present for the swapchain image).
+  // Requests that a resource end the graph in the state of `use` (e.g. Present for the swapchain image,
+  // HostRead for a readback buffer). Several final uses of one resource merge like uses within a pass.
   void finalUse(ImageHandle image, Use use);
+  void finalUse(BufferHandle buffer, Use use);
 
-  // Debug-utils label functions; null (the default) records no labels.
+  // Debug-utils label functions; null (the default) records no labels. Both or neither (checked).
   void setLabelFunctions(PFN_vkCmdBeginDebugUtilsLabelEXT begin, PFN_vkCmdEndDebugUtilsLabelEXT end);
 
  private:
@@ -141,10 +169,12 @@ class RenderGraph {
   std::vector<ImportedImage> images_;
   std::vector<ImportedBuffer> buffers_;
   std::vector<Pass> passes_;
-  std::vector<std::pair<ImageHandle, Use>> finalUses_;
+  std::vector<ImageUse> finalImageUses_;
+  std::vector<BufferUse> finalBufferUses_;
   std::vector<PassBarriers> barriers_;
   PassBarriers finalBarriers_;
   std::vector<AccessState> imageFinalStates_;
+  std::vector<AccessState> bufferFinalStates_;
   bool compiled_ = false;
   PFN_vkCmdBeginDebugUtilsLabelEXT beginLabel_ = nullptr;
   PFN_vkCmdEndDebugUtilsLabelEXT endLabel_ = nullptr;

@@ -1,0 +1,155 @@
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "app/options.h"
+
+namespace salamander::app {
+
+namespace {
+
+bool parseSize(const std::string& text, std::uint32_t& width, std::uint32_t& height) {
+  unsigned w = 0, h = 0;
+  char x = 0;
+  std::istringstream stream(text);
+  if (!(stream >> w >> x >> h) || (x != 'x' && x != 'X') || !stream.eof()) return false;
+  if (w == 0 || h == 0 || w > 16384 || h > 16384) return false;
+  width = w;
+  height = h;
+  return true;
+}
+
+bool parseSun(const std::string& text, renderer::SunSettings& sun) {
+  float values[3];
+  char comma1 = 0, comma2 = 0;
+  std::istringstream stream(text);
+  if (!(stream >> values[0] >> comma1 >> values[1] >> comma2 >> values[2]) || comma1 != ',' || comma2 != ',' ||
+      !stream.eof()) {
+    return false;
+  }
+  for (float value : values) {
+    if (!std::isfinite(value)) return false;
+  }
+  if (values[1] < -90.0f || values[1] > 90.0f || values[2] < 0.0f) return false;
+  sun = {.enabled = true, .azimuthDegrees = values[0], .elevationDegrees = values[1], .illuminanceLux = values[2]};
+  return true;
+}
+
+const char* kExamples = R"(
+Examples:
+  salamander                                   the built-in default scene (window, or headless without a display)
+  salamander DamagedHelmet.glb --env venice_sunset_1k.hdr
+  salamander Sponza.gltf --headless --size 1920x1080 --frames 8 --out sponza.png --stats sponza.json
+  salamander model.glb --headless --camera "eye=0,1,3;target=0,0,0;fov=45" --tonemap none --sun off
+  salamander --view normal --headless --out normals.png
+  salamander ibl --env studio.hdr --out ibl/
+  salamander bench Sponza-bench.gltf --camera BenchCamera --size 3840x2160 --lights 1024 --lighting compute
+)";
+
+}  // namespace
+
+std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
+  Options options;
+  CLI::App app{"Salamander: a deferred PBR renderer on Vulkan 1.3", "salamander"};
+  app.footer(kExamples);
+  std::string size = "1280x720";
+  std::string view = "final";
+  std::string tonemap = "khronos-pbr-neutral";
+  std::string sun;
+  std::string vsync = "on";
+  std::string lighting = "compute";
+
+  auto addCommon = [&](CLI::App& command) {
+    command.add_option("scene", options.scenePath, "glTF 2.0 scene (.gltf or .glb); none: the built-in default scene");
+    command.add_option("--env", options.environmentPath, "equirectangular Radiance .hdr environment; none: a procedural sky");
+    command.add_option("--size", size, "output size WxH (default 1280x720)");
+    command.add_option("--frames", options.frames, "frames to render (headless default 4; bench default 200)");
+    command.add_option("--camera", options.camera,
+                       "camera: a scene camera's NAME or INDEX, or \"eye=x,y,z;target=x,y,z;fov=deg[;near=n;far=f]\"");
+    command.add_option("--lights", options.extraLights, "add N point lights placed deterministically (seeded)");
+    command.add_option("--light-seed", options.lightSeed, "seed for --lights placement (default 1)");
+    command.add_option("--lighting", lighting, "lighting path: fragment (the seed's full-screen pass) or compute (tiled)");
+    command.add_option("--stats", options.statsPath, "write per-pass GPU timings, memory and load times as JSON");
+    command.add_flag("--validation", options.validation, "enable VK_LAYER_KHRONOS_validation");
+    command.add_option("--gpu", options.gpuName, "prefer the Vulkan device whose name contains this text");
+    command.add_option("--view", view, "debug view: " + renderer::allDebugViewNames());
+    command.add_option("--tonemap", tonemap, "tone mapper: " + renderer::allTonemapperNames());
+    command.add_option("--exposure", options.settings.exposureEv, "exposure compensation in EV (output *= 2^EV)");
+    command.add_option("--sun", sun, "\"azimuth,elevation,lux\" in degrees and lux, or off");
+    command.add_option("--env-rotation", options.settings.environmentRotationDegrees,
+                       "environment rotation in degrees about +Y, the Khronos Sample Viewer's convention (default 90)");
+    command.add_option("--ibl-intensity", options.settings.iblIntensity, "scale of image-based lighting (default 1)");
+    command.add_flag("!--no-ibl", options.settings.imageBasedLighting, "disable image-based lighting");
+    command.add_flag("!--no-shadows", options.settings.shadows, "disable sun shadows");
+    command.add_flag("!--no-multiscatter", options.settings.multiScatter, "disable multi-scatter energy compensation");
+    command.add_flag("--gamma-output", options.settings.gammaOutput,
+                     "encode the output with plain gamma 2.2 like the Khronos Sample Viewer (instead of sRGB)");
+    command.add_option("--shadow-resolution", options.shadowResolution, "shadow cascade size in texels (default 2048)");
+    command.add_option("--env-size", options.environmentSize, "environment cube face size for the IBL bake");
+  };
+  addCommon(app);
+  app.add_flag("--headless", options.headless, "render offscreen without a window and write --out");
+  app.add_option("--out", options.outputPath, "headless output PNG (default out/salamander.png)");
+  app.add_option("--capture", options.capturePath, "take a RenderDoc capture of one frame (run under renderdoccmd)");
+  app.add_option("--vsync", vsync, "on or off (window mode)");
+  app.add_flag("--overlay", options.overlay, "draw the statistics overlay in headless output too");
+
+  CLI::App* ibl = app.add_subcommand("ibl", "bake the IBL maps of an environment and write them for inspection");
+  ibl->add_option("--env", options.environmentPath, "equirectangular .hdr (none: the procedural sky)");
+  ibl->add_option("--out", options.iblOutputDirectory, "output folder")->required();
+  ibl->add_flag("--validation", options.validation, "enable VK_LAYER_KHRONOS_validation");
+  ibl->add_option("--env-size", options.environmentSize, "environment cube face size");
+
+  CLI::App* bench = app.add_subcommand("bench", "headless benchmark along a deterministic camera path");
+  addCommon(*bench);
+  bench->add_option("--warmup", options.warmupFrames, "frames excluded from the statistics (default 10)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    exitCode = app.exit(error);
+    return std::nullopt;
+  }
+  auto fail = [&](const std::string& message) -> std::optional<Options> {
+    std::fprintf(stderr, "salamander: %s\n", message.c_str());
+    exitCode = 2;
+    return std::nullopt;
+  };
+  if (ibl->parsed()) options.command = Command::Ibl;
+  if (bench->parsed()) {
+    options.command = Command::Bench;
+    options.headless = true;
+  }
+  if (!parseSize(size, options.width, options.height)) return fail("--size " + size + ": expected WxH, e.g. 1920x1080");
+  if (!renderer::parseDebugView(view, options.settings.debugView)) {
+    return fail("--view " + view + ": unknown view (" + renderer::allDebugViewNames() + ")");
+  }
+  if (!renderer::parseTonemapper(tonemap, options.settings.tonemapper)) {
+    return fail("--tonemap " + tonemap + ": unknown tone mapper (" + renderer::allTonemapperNames() + ")");
+  }
+  if (sun == "off") {
+    options.sunOff = true;
+  } else if (!sun.empty()) {
+    renderer::SunSettings parsed;
+    if (!parseSun(sun, parsed)) return fail("--sun " + sun + ": expected \"azimuth,elevation,lux\" (elevation -90..90, lux >= 0) or off");
+    options.sun = parsed;
+  }
+  if (vsync != "on" && vsync != "off") return fail("--vsync " + vsync + ": expected on or off");
+  options.vsync = vsync == "on";
+  if (lighting == "fragment") {
+    options.settings.lighting = renderer::LightingPath::Fragment;
+  } else if (lighting == "compute") {
+    options.settings.lighting = renderer::LightingPath::Compute;
+  } else {
+    return fail("--lighting " + lighting + ": expected fragment or compute");
+  }
+  if (!std::isfinite(options.settings.exposureEv) || std::abs(options.settings.exposureEv) > 30.0f) {
+    return fail("--exposure: expected a finite EV within +-30");
+  }
+  if (options.shadowResolution < 64 || options.shadowResolution > 8192) return fail("--shadow-resolution: 64..8192");
+  if (options.extraLights > 8000) return fail("--lights: at most 8000");
+  return options;
+}
+
+}  // namespace salamander::app

@@ -1,0 +1,44 @@
+// Everything the command line can say, parsed into one struct (app/cli.cpp); no Vulkan here.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "renderer/render_settings.h"
+
+namespace salamander::app {
+
+enum class Command { Render, Ibl, Bench };
+
+struct Options {
+  Command command = Command::Render;
+  std::string scenePath;  // empty: the built-in default scene
+  std::string environmentPath;  // empty: the procedural sky
+  std::uint32_t width = 1280;
+  std::uint32_t height = 720;
+  bool headless = false;
+  std::uint32_t frames = 0;  // 0: headless 4, window unlimited
+  std::uint32_t warmupFrames = 10;
+  std::string outputPath;    // headless PNG (default out/salamander.png)
+  std::string camera;        // --camera
+  std::string statsPath;     // --stats
+  std::string capturePath;   // --capture
+  std::string gpuName;
+  std::string iblOutputDirectory;  // salamander ibl --out
+  bool validation = false;
+  bool vsync = true;
+  bool overlay = false;
+  std::uint32_t extraLights = 0;
+  std::uint32_t lightSeed = 1;
+  std::optional<renderer::SunSettings> sun;  // nullopt: from the scene or the default
+  bool sunOff = false;
+  renderer::RenderSettings settings;
+  std::uint32_t shadowResolution = 2048;
+  std::uint32_t environmentSize = 0;  // 0: default bake settings
+};
+
+// Parses argv. Returns nullopt after printing help/version (exit 0) or an error (exitCode set non-zero).
+std::optional<Options> parseOptions(int argc, char** argv, int& exitCode);
+
+}  // namespace salamander::app

@@ -1,0 +1,149 @@
+#include "app/run_headless.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/report.h"
+#include "app/scene_setup.h"
+#include "core/log.h"
+#include "output/headless_session.h"
+#include "renderer/camera.h"
+
+namespace salamander::app {
+
+namespace {
+
+Result<renderer::CameraState> initialCamera(const Options& options, const scene::CpuScene& scene) {
+  if (!options.camera.empty()) return renderer::parseCamera(options.camera, scene);
+  if (!scene.cameras.empty()) return renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+  return renderer::frameBounds(scene.bounds, glm::radians(45.0f));
+}
+
+struct Prepared {
+  std::unique_ptr<LoadedScene> scene;
+  std::unique_ptr<output::HeadlessSession> session;
+  renderer::CameraState camera;
+  renderer::RenderSettings settings;
+};
+
+Result<Prepared> prepare(gpu::GpuContext& context, const Options& options) {
+  Prepared prepared;
+  auto scene = loadScene(context, options);
+  if (!scene) return scene.error();
+  prepared.scene = std::move(scene).value();
+  auto camera = initialCamera(options, prepared.scene->cpu);
+  if (!camera) return camera.error();
+  prepared.camera = *camera;
+  prepared.settings = initialSettings(options, *prepared.scene);
+  auto session = output::HeadlessSession::create(
+      context, prepared.scene->gpu, prepared.scene->environment,
+      {.extent = {options.width, options.height},
+       .format = options.settings.gammaOutput ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_R8G8B8A8_SRGB,
+       .shadowResolution = options.shadowResolution});
+  if (!session) return session.error();
+  prepared.session = std::move(session).value();
+  prepared.session->renderer().setExtraLights(options.extraLights, options.lightSeed);
+  return prepared;
+}
+
+RunReport reportOf(const gpu::GpuContext& context, const Options& options, Prepared& prepared) {
+  return {.context = &context,
+          .options = &options,
+          .scene = prepared.scene.get(),
+          .frames = &prepared.session->statistics(),
+          .lightCount = prepared.session->renderer().lightCount(),
+          .renderTargetBytes = prepared.session->renderer().renderTargetBytes()};
+}
+
+int finish(const gpu::GpuContext& context, const Options& options, Prepared& prepared) {
+  const RunReport report = reportOf(context, options, prepared);
+  std::printf("%s", formatReport(report).c_str());
+  if (!options.statsPath.empty()) {
+    auto status = writeReportJson(report, options.statsPath);
+    if (!status) {
+      log::error("{}", status.error().message);
+      return 1;
+    }
+    std::printf("statistics written to %s\n", options.statsPath.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int runHeadless(gpu::GpuContext& context, const Options& options) {
+  auto prepared = prepare(context, options);
+  if (!prepared) {
+    log::error("{}", prepared.error().message);
+    return 1;
+  }
+  const std::uint32_t frames = options.frames ? options.frames : 4;
+  const output::ReadbackImage image = prepared->session->render(frames, prepared->camera, prepared->settings);
+  const std::string path = options.outputPath.empty() ? "out/salamander.png" : options.outputPath;
+  auto status = output::writePng(path, image.width, image.height, image.rgba8);
+  if (!status) {
+    log::error("{}", status.error().message);
+    return 1;
+  }
+  std::printf("rendered %u frames to %s\n", frames, path.c_str());
+  return finish(context, options, *prepared);
+}
+
+int runBench(gpu::GpuContext& context, const Options& options) {
+  auto prepared = prepare(context, options);
+  if (!prepared) {
+    log::error("{}", prepared.error().message);
+    return 1;
+  }
+  const std::uint32_t frames = options.frames ? options.frames : 200;
+  // Deterministic path: with --camera (or a scene camera) a slow sway around it, otherwise an orbit.
+  const renderer::CameraState base = prepared->camera;
+  const bool orbit = options.camera.empty() && prepared->scene->cpu.cameras.empty();
+  auto cameraAt = [&](std::uint32_t frame) {
+    renderer::CameraState camera = base;
+    const float t = static_cast<float>(frame) / static_cast<float>(std::max(frames, 1u));
+    if (orbit) {
+      const glm::vec3 offset = base.eye - base.target;
+      const float angle = t * 6.2831853f;
+      camera.eye = base.target + glm::vec3(offset.x * std::cos(angle) - offset.z * std::sin(angle), offset.y,
+                                           offset.x * std::sin(angle) + offset.z * std::cos(angle));
+    } else {
+      const glm::vec3 forward = base.target - base.eye;
+      const float angle = 0.05f * std::sin(t * 6.2831853f);
+      camera.target = base.eye + glm::vec3(forward.x * std::cos(angle) - forward.z * std::sin(angle), forward.y,
+                                           forward.x * std::sin(angle) + forward.z * std::cos(angle));
+    }
+    return camera;
+  };
+  prepared->session->render(options.warmupFrames, cameraAt, prepared->settings);
+  prepared->session->statistics().clear();
+  prepared->session->render(frames, cameraAt, prepared->settings);
+  return finish(context, options, *prepared);
+}
+
+int runIbl(gpu::GpuContext& context, const Options& options) {
+  auto panorama = loadPanorama(options);
+  if (!panorama) {
+    log::error("{}", panorama.error().message);
+    return 1;
+  }
+  auto environment = passes::bakeEnvironment(context, *panorama,
+                                             environmentSettingsFor(options, context.capabilities().isLavapipe));
+  if (!environment) {
+    log::error("{}", environment.error().message);
+    return 1;
+  }
+  auto status = passes::writeEnvironment(context, *environment, options.iblOutputDirectory);
+  if (!status) {
+    log::error("{}", status.error().message);
+    return 1;
+  }
+  const passes::EnvironmentTimings& timings = environment->timings;
+  std::printf("IBL maps written to %s (cube %.0f ms, irradiance %.0f ms, prefilter %.0f ms, BRDF LUT %.0f ms)\n",
+              options.iblOutputDirectory.c_str(), timings.cubeMs, timings.irradianceMs, timings.prefilterMs,
+              timings.brdfLutMs);
+  return 0;
+}
+
+}  // namespace salamander::app

@@ -1,0 +1,94 @@
+#include "app/scene_setup.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/log.h"
+#include "scene/default_scene.h"
+#include "scene/gltf_loader.h"
+
+namespace salamander::app {
+
+namespace {
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+Result<scene::CpuScene> loadCpuScene(const Options& options) {
+  if (options.scenePath.empty()) return scene::makeDefaultScene();
+  return scene::loadGltf(options.scenePath);
+}
+
+Result<scene::HdrImage> loadPanorama(const Options& options) {
+  if (options.environmentPath.empty()) return scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f)));
+  return scene::loadHdr(options.environmentPath);
+}
+
+passes::EnvironmentSettings environmentSettingsFor(const Options& options, bool isLavapipe) {
+  passes::EnvironmentSettings settings;
+  if (isLavapipe) {
+    // CPU rasterizer: smaller maps and fewer samples keep the bake to a few seconds.
+    settings.cubeSize = 128;
+    settings.prefilteredSize = 64;
+    settings.irradianceSize = 16;
+    settings.specularSamples = 128;
+    settings.irradianceSamples = 256;
+    settings.brdfSamples = 256;
+  }
+  if (options.environmentSize > 0) {
+    settings.cubeSize = options.environmentSize;
+    settings.prefilteredSize = std::max(16u, options.environmentSize / 2);
+  }
+  return settings;
+}
+
+Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const Options& options) {
+  const auto start = std::chrono::steady_clock::now();
+  auto loaded = std::make_unique<LoadedScene>();
+  auto cpu = loadCpuScene(options);
+  if (!cpu) return cpu.error();
+  loaded->cpu = std::move(cpu).value();
+  loaded->builtIn = options.scenePath.empty();
+  for (const std::string& warning : loaded->cpu.warnings) log::warn("{}", warning);
+  loaded->times.sceneParseMs = loaded->cpu.timings.parseMs;
+  loaded->times.sceneDecodeMs = loaded->cpu.timings.decodeMs;
+  loaded->times.sceneProcessMs = loaded->cpu.timings.processMs;
+
+  auto gpu = upload::GpuScene::upload(context, loaded->cpu);
+  if (!gpu) return gpu.error();
+  loaded->gpu = std::move(gpu).value();
+  loaded->times.uploadMs = loaded->gpu.timings.uploadMs;
+
+  const auto environmentStart = std::chrono::steady_clock::now();
+  auto panorama = loadPanorama(options);
+  if (!panorama) return panorama.error();
+  loaded->times.environmentLoadMs = millisecondsSince(environmentStart);
+  auto environment = passes::bakeEnvironment(context, *panorama,
+                                             environmentSettingsFor(options, context.capabilities().isLavapipe));
+  if (!environment) return environment.error();
+  loaded->environment = std::move(environment).value();
+  loaded->times.environmentBake = loaded->environment.timings;
+  loaded->times.totalMs = millisecondsSince(start);
+  return loaded;
+}
+
+renderer::RenderSettings initialSettings(const Options& options, const LoadedScene& scene) {
+  renderer::RenderSettings settings = options.settings;
+  if (options.sun) {
+    settings.sun = *options.sun;
+  } else {
+    for (const scene::Light& light : scene.cpu.lights) {
+      if (light.type != scene::LightType::Directional) continue;
+      const glm::vec3 towards = -glm::normalize(light.direction);
+      settings.sun.azimuthDegrees = glm::degrees(std::atan2(towards.x, towards.z));
+      settings.sun.elevationDegrees = glm::degrees(std::asin(std::clamp(towards.y, -1.0f, 1.0f)));
+      settings.sun.illuminanceLux = light.intensity;
+      break;
+    }
+  }
+  if (options.sunOff) settings.sun.enabled = false;
+  return settings;
+}
+
+}  // namespace salamander::app

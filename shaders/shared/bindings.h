@@ -1,0 +1,43 @@
+// Descriptor set and binding numbers, one place for C++ and GLSL.
+#ifndef SALAMANDER_BINDINGS_H
+#define SALAMANDER_BINDINGS_H
+
+#include "shared/shared_types.h"
+
+SHARED_BEGIN
+
+// Set 0, every pass: the frame.
+SHARED_CONST(uint, kFrameSet, 0u);
+SHARED_CONST(uint, kFrameUniformsBinding, 0u);
+SHARED_CONST(uint, kLightsBinding, 1u);
+SHARED_CONST(uint, kMaterialsBinding, 2u);
+
+// Set 1 of geometry passes: one material's textures (no descriptor indexing on lavapipe).
+SHARED_CONST(uint, kMaterialSet, 1u);
+SHARED_CONST(uint, kBaseColorTextureBinding, 0u);
+SHARED_CONST(uint, kMetallicRoughnessTextureBinding, 1u);
+SHARED_CONST(uint, kNormalTextureBinding, 2u);
+SHARED_CONST(uint, kOcclusionTextureBinding, 3u);
+SHARED_CONST(uint, kEmissiveTextureBinding, 4u);
+
+// Set 1 of the lighting pass: the G-buffer (and, for compute lighting, the output and the tile lists).
+SHARED_CONST(uint, kGBufferSet, 1u);
+SHARED_CONST(uint, kGBufferAlbedoBinding, 0u);
+SHARED_CONST(uint, kGBufferNormalBinding, 1u);
+SHARED_CONST(uint, kGBufferParametersBinding, 2u);
+SHARED_CONST(uint, kGBufferEmissiveBinding, 3u);
+SHARED_CONST(uint, kDepthBinding, 4u);
+SHARED_CONST(uint, kHdrOutputBinding, 5u);
+SHARED_CONST(uint, kLightTilesBinding, 6u);
+
+// Set 2 of the lighting, forward and skybox passes: what lights a surface besides punctual lights.
+SHARED_CONST(uint, kEnvironmentSet, 2u);
+SHARED_CONST(uint, kShadowMapBinding, 0u);
+SHARED_CONST(uint, kIrradianceBinding, 1u);
+SHARED_CONST(uint, kPrefilteredBinding, 2u);
+SHARED_CONST(uint, kBrdfLutBinding, 3u);
+SHARED_CONST(uint, kEnvironmentCubeBinding, 4u);
+
+SHARED_END
+
+#endif

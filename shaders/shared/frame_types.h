@@ -1,0 +1,83 @@
+// Per-frame data shared by every pass: the camera, the sun and its shadow cascades, settings, and the
+// punctual-light table. One FrameUniforms buffer and one light buffer per frame in flight.
+#ifndef SALAMANDER_FRAME_TYPES_H
+#define SALAMANDER_FRAME_TYPES_H
+
+#include "shared/shared_types.h"
+
+SHARED_BEGIN
+
+SHARED_CONST(uint, kCascadeCount, 4u);
+SHARED_CONST(uint, kMaxLights, 8192u);
+
+// Debug views (FrameUniforms::debugView): what the lighting pass writes instead of the lit colour.
+SHARED_CONST(uint, kViewFinal, 0u);
+SHARED_CONST(uint, kViewAlbedo, 1u);
+SHARED_CONST(uint, kViewNormal, 2u);
+SHARED_CONST(uint, kViewRoughness, 3u);
+SHARED_CONST(uint, kViewMetallic, 4u);
+SHARED_CONST(uint, kViewDepth, 5u);
+SHARED_CONST(uint, kViewPosition, 6u);
+SHARED_CONST(uint, kViewAmbientOcclusion, 7u);
+SHARED_CONST(uint, kViewEmissive, 8u);
+SHARED_CONST(uint, kViewShadowCascades, 9u);
+SHARED_CONST(uint, kViewIrradiance, 10u);
+SHARED_CONST(uint, kViewLightCount, 11u);
+
+// Tone mappers (FrameUniforms::tonemapper).
+SHARED_CONST(uint, kTonemapNone, 0u);
+SHARED_CONST(uint, kTonemapAces, 1u);
+SHARED_CONST(uint, kTonemapKhronosPbrNeutral, 2u);
+SHARED_CONST(uint, kTonemapAgx, 3u);
+SHARED_CONST(uint, kTonemapReinhard, 4u);
+
+// Bits of FrameUniforms::flags.
+SHARED_CONST(uint, kFlagShadows, 1u);
+SHARED_CONST(uint, kFlagImageBasedLighting, 2u);
+SHARED_CONST(uint, kFlagMultiScatter, 4u);
+SHARED_CONST(uint, kFlagSun, 8u);
+SHARED_CONST(uint, kFlagGammaOutput, 16u);  // encode with pow(1/2.2) into a UNORM target (Sample Viewer)
+
+struct FrameUniforms {
+  mat4 view;
+  mat4 projection;
+  mat4 viewProjection;
+  mat4 inverseViewProjection;
+  mat4 cascadeViewProjection[4];
+  vec4 cascadeSplits;    // view-space distance where each cascade ends
+  vec4 cameraPosition;   // xyz world, w unused
+  vec4 sunDirection;     // xyz: unit vector from the surface towards the sun; w: illuminance (lux)
+  vec4 sunColor;         // rgb linear colour; w: shadow normal offset (world units per texel)
+  vec4 viewport;         // width, height, 1/width, 1/height
+  vec4 environment;      // x: IBL intensity, y: prefiltered mip count, z: rotation (radians), w: exposure multiplier
+  vec4 shadowParameters; // x: cascade texel size (uv), y: PCF radius (texels), z: near, w: far (0 = infinite)
+  uint lightCount;
+  uint debugView;
+  uint tonemapper;
+  uint flags;
+};
+SHARED_CHECK(FrameUniforms, 64 * 8 + 16 * 7 + 16);
+SHARED_OFFSET(FrameUniforms, cascadeSplits, 512);
+SHARED_OFFSET(FrameUniforms, lightCount, 624);
+
+SHARED_CONST(uint, kLightPoint, 0u);
+SHARED_CONST(uint, kLightSpot, 1u);
+
+// A punctual light (KHR_lights_punctual): radiant intensity = color * intensity (candela).
+struct LightData {
+  vec3 position;
+  float range;     // 0 = infinite; otherwise the KHR window (1 - (d/range)^4)^2 applies
+  vec3 color;      // linear colour * intensity
+  uint type;
+  vec3 direction;  // the way the light shines (spot)
+  float spotScale; // 1 / max(cos(inner) - cos(outer), 1e-4)
+  float spotOffset;// -cos(outer) * spotScale
+  float padding0;
+  float padding1;
+  float padding2;
+};
+SHARED_CHECK(LightData, 64);
+
+SHARED_END
+
+#endif

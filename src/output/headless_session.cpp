@@ -1,0 +1,61 @@
+#include "output/headless_session.h"
+
+#include <chrono>
+
+namespace salamander::output {
+
+Result<std::unique_ptr<HeadlessSession>> HeadlessSession::create(gpu::GpuContext& context, const upload::GpuScene& scene,
+                                                                 const passes::Environment& environment,
+                                                                 const HeadlessOptions& options) {
+  std::unique_ptr<HeadlessSession> session(new HeadlessSession(context));
+  session->options_ = options;
+  auto target = OffscreenTarget::create(context, options.extent, options.format);
+  if (!target) return target.error();
+  session->target_ = std::move(target).value();
+  auto renderer = renderer::Renderer::create(context, scene, environment,
+                                             {.extent = options.extent,
+                                              .outputFormat = options.format,
+                                              .framesInFlight = 2,
+                                              .shadowResolution = options.shadowResolution});
+  if (!renderer) return renderer.error();
+  session->renderer_ = std::move(renderer).value();
+  return session;
+}
+
+HeadlessSession::~HeadlessSession() { ring_.waitAll(); }
+
+ReadbackImage HeadlessSession::render(std::uint32_t frames,
+                                      const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
+                                      const renderer::RenderSettings& settings) {
+  for (std::uint32_t index = 0; index < frames; ++index) {
+    const auto start = std::chrono::steady_clock::now();
+    frame::FrameRing::Frame frame = ring_.begin();
+    // The slot's previous frame has completed: its timestamps are ready.
+    timer_.beginFrame(frame.commandBuffer, frame.slot);
+    if (frame.index >= ring_.framesInFlight()) statistics_.addGpuFrame(timer_.lastResults());
+
+    frame::RenderGraph graph;
+    graph.setLabelFunctions(context_.beginLabelFunction(), context_.endLabelFunction());
+    const passes::TargetImage output = target_.import(graph);
+    renderer_->buildFrame(graph, output, cameraAt(index), settings, frame.slot);
+    target_.addReadback(graph, index + 1 == frames);
+    graph.compile();
+    graph.execute(frame.commandBuffer, &timer_);
+    renderer_->finishFrame(graph);
+    target_.finishFrame(graph);
+    ring_.submit(frame, {}, {});
+    statistics_.addCpuFrameMs(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  ring_.waitAll();
+  return target_.read();
+}
+
+Status HeadlessSession::resize(VkExtent2D extent) {
+  ring_.waitAll();
+  auto target = OffscreenTarget::create(context_, extent, options_.format);
+  if (!target) return target.error();
+  target_ = std::move(target).value();
+  return renderer_->resize(extent);
+}
+
+}  // namespace salamander::output

@@ -1,0 +1,31 @@
+// What every pass gets for one frame: the scene, the frame's descriptor sets and the CPU copy of its
+// uniforms. Passes read these; they never reach into another pass or into the renderer.
+#pragma once
+
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "shared/frame_types.h"
+#include "upload/gpu_scene.h"
+
+namespace salamander::passes {
+
+// Set layouts shared by several passes, created once by the renderer.
+struct SharedLayouts {
+  VkDescriptorSetLayout frame = VK_NULL_HANDLE;        // set 0: uniforms, lights, materials
+  VkDescriptorSetLayout material = VK_NULL_HANDLE;     // set 1 of geometry passes
+  VkDescriptorSetLayout environment = VK_NULL_HANDLE;  // set 2: shadow map + IBL
+};
+
+struct PassFrame {
+  const upload::GpuScene* scene = nullptr;
+  VkDescriptorSet frameSet = VK_NULL_HANDLE;
+  VkDescriptorSet environmentSet = VK_NULL_HANDLE;
+  const shared::FrameUniforms* uniforms = nullptr;
+  std::vector<const upload::GpuDraw*> opaqueDraws;  // OPAQUE + MASK, frustum-culled, front to back
+  std::vector<const upload::GpuDraw*> blendDraws;   // BLEND, back to front
+  std::vector<std::vector<const upload::GpuDraw*>> cascadeDraws;  // shadow casters per cascade
+};
+
+}  // namespace salamander::passes

@@ -1,0 +1,56 @@
+// The lighting environment baked at load time on the GPU from an equirectangular HDR image:
+//   environment cube (mips, sampled sharp by the skybox), diffuse irradiance cube, GGX-prefiltered
+//   specular cube (mip m holds roughness m / (mips - 1)), and the split-sum BRDF LUT (NdotV, roughness)
+//   -> (scale, bias) for the Fresnel term.
+// Orientation: cube texel for world direction r holds the panorama at the Sample Viewer's default
+// rotation: w = (r.z, r.y, -r.x), u = 0.5 + atan2(w.z, w.x) / (2 pi), v = acos(w.y) / pi (src/scene/equirect.h).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include "core/result.h"
+#include "gpu/resources.h"
+#include "scene/hdr_image.h"
+
+namespace salamander::passes {
+
+struct EnvironmentSettings {
+  std::uint32_t cubeSize = 256;          // environment cube face size (mip 0)
+  std::uint32_t irradianceSize = 32;
+  std::uint32_t prefilteredSize = 128;   // mip 0 face size of the specular cube
+  std::uint32_t prefilteredMips = 6;     // Sample Viewer: 6 (roughness = mip / 5... see docs/FIDELITY.md)
+  std::uint32_t specularSamples = 1024;  // GGX importance samples per texel
+  std::uint32_t irradianceSamples = 2048;
+  std::uint32_t brdfLutSize = 128;
+  std::uint32_t brdfSamples = 512;
+};
+
+struct EnvironmentTimings {
+  double cubeMs = 0.0;
+  double irradianceMs = 0.0;
+  double prefilterMs = 0.0;
+  double brdfLutMs = 0.0;
+};
+
+struct Environment {
+  gpu::Image environmentCube;  // R16G16B16A16_SFLOAT, 6 layers, full mips
+  gpu::Image irradianceCube;   // R16G16B16A16_SFLOAT, 6 layers
+  gpu::Image prefilteredCube;  // R16G16B16A16_SFLOAT, 6 layers, prefilteredMips mips
+  gpu::Image brdfLut;          // R16G16_SFLOAT (R scale, G bias)
+  gpu::UniqueSampler cubeSampler;  // linear, mipmapped, clamp
+  gpu::UniqueSampler lutSampler;   // linear, clamp, no mips
+  std::uint32_t prefilteredMips = 0;
+  EnvironmentTimings timings;
+  // Every image ends in SHADER_READ_ONLY_OPTIMAL, ready for fragment and compute sampling.
+};
+
+Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrImage& panorama,
+                                    const EnvironmentSettings& settings = {});
+
+// `salamander ibl`: writes the BRDF LUT as a 16-bit PNG (columns NdotV 0..1 left to right, rows roughness
+// 0 (first row) .. 1, R = scale, G = bias) and every cube face (environment mip 0, irradiance, each
+// prefiltered mip) as Radiance .hdr into `directory`.
+Status writeEnvironment(gpu::GpuContext& context, const Environment& environment, const std::filesystem::path& directory);
+
+}  // namespace salamander::passes

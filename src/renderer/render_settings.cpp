@@ -1,0 +1,58 @@
+#include "renderer/render_settings.h"
+
+#include <array>
+
+namespace salamander::renderer {
+
+namespace {
+constexpr std::array<const char*, 12> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+                                                    "depth",  "position", "ao",     "emissive",        "shadow-cascades",
+                                                    "irradiance", "light-count"};
+constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
+
+template <std::size_t N>
+std::string joined(const std::array<const char*, N>& names) {
+  std::string text;
+  for (const char* name : names) text += (text.empty() ? "" : "|") + std::string(name);
+  return text;
+}
+}  // namespace
+
+const char* debugViewName(std::uint32_t view) { return view < kViewNames.size() ? kViewNames[view] : "?"; }
+
+bool parseDebugView(const std::string& name, std::uint32_t& view) {
+  for (std::uint32_t index = 0; index < kViewNames.size(); ++index) {
+    if (name == kViewNames[index]) {
+      view = index;
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* tonemapperName(std::uint32_t tonemapper) {
+  return tonemapper < kTonemapperNames.size() ? kTonemapperNames[tonemapper] : "?";
+}
+
+bool parseTonemapper(const std::string& name, std::uint32_t& tonemapper) {
+  for (std::uint32_t index = 0; index < kTonemapperNames.size(); ++index) {
+    if (name == kTonemapperNames[index]) {
+      tonemapper = index;
+      return true;
+    }
+  }
+  if (name == "linear") {
+    tonemapper = shared::kTonemapNone;
+    return true;
+  }
+  if (name == "pbr-neutral" || name == "khr_pbr_neutral") {
+    tonemapper = shared::kTonemapKhronosPbrNeutral;
+    return true;
+  }
+  return false;
+}
+
+std::string allDebugViewNames() { return joined(kViewNames); }
+std::string allTonemapperNames() { return joined(kTonemapperNames); }
+
+}  // namespace salamander::renderer

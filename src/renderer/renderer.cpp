@@ -1,0 +1,284 @@
+#include "renderer/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "core/check.h"
+#include "gpu/upload.h"
+#include "passes/shadow/cascades.h"
+#include "renderer/culling.h"
+#include "shared/bindings.h"
+
+namespace salamander::renderer {
+
+namespace {
+
+shared::LightData toLightData(const scene::Light& light) {
+  shared::LightData data{
+      .position = light.position,
+      .range = light.range,
+      .color = light.color * light.intensity,
+      .type = light.type == scene::LightType::Spot ? shared::kLightSpot : shared::kLightPoint,
+      .direction = glm::normalize(light.direction),
+  };
+  const float cosOuter = std::cos(light.outerConeAngle);
+  const float cosInner = std::cos(light.innerConeAngle);
+  data.spotScale = 1.0f / std::max(cosInner - cosOuter, 1e-4f);
+  data.spotOffset = -cosOuter * data.spotScale;
+  return data;
+}
+
+glm::vec3 sunDirection(const SunSettings& sun) {
+  const float azimuth = glm::radians(sun.azimuthDegrees);
+  const float elevation = glm::radians(sun.elevationDegrees);
+  return glm::normalize(glm::vec3(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                                  std::cos(elevation) * std::cos(azimuth)));
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Renderer>> Renderer::create(gpu::GpuContext& context, const upload::GpuScene& scene,
+                                                   const passes::Environment& environment,
+                                                   const RendererOptions& options) {
+  std::unique_ptr<Renderer> renderer(new Renderer(context, scene, environment));
+  SALAMANDER_TRY(renderer->initialize(options));
+  return renderer;
+}
+
+Status Renderer::initialize(const RendererOptions& options) {
+  options_ = options;
+  const VkShaderStageFlags all = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  frameTable_ = gpu::DescriptorTable(context_,
+                                     {{shared::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
+                                      {shared::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
+                                      {shared::kMaterialsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all}},
+                                     options.framesInFlight, "frame");
+  const VkShaderStageFlags shading = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  environmentTable_ = gpu::DescriptorTable(context_,
+                                           {{shared::kShadowMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
+                                            {shared::kIrradianceBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
+                                            {shared::kPrefilteredBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
+                                            {shared::kBrdfLutBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
+                                            {shared::kEnvironmentCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading}},
+                                           1, "lighting environment");
+  shadowSampler_ = gpu::createSampler(context_, {.addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                                 .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                                 .maxLod = 0.0f,
+                                                 .compareLessOrEqual = true,
+                                                 .name = "shadow comparison sampler"});
+  const passes::SharedLayouts layouts{.frame = frameTable_.layout(),
+                                      .material = scene_.materialTable.layout(),
+                                      .environment = environmentTable_.layout()};
+
+  // Lights: the scene's punctual lights (directional ones become the sun, chosen by the caller).
+  for (const scene::Light& light : scene_.lights) {
+    if (light.type != scene::LightType::Directional) sceneLights_.push_back(toLightData(light));
+  }
+  lights_ = sceneLights_;
+
+  for (std::uint32_t slot = 0; slot < options.framesInFlight; ++slot) {
+    FrameSlot frameSlot;
+    auto uniforms = gpu::Buffer::create(context_, {.size = sizeof(shared::FrameUniforms),
+                                                   .usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                                   .memory = gpu::MemoryUsage::Upload,
+                                                   .category = gpu::MemoryCategory::Uniforms,
+                                                   .name = "frame uniforms " + std::to_string(slot)});
+    if (!uniforms) return uniforms.error();
+    frameSlot.uniforms = std::move(uniforms).value();
+    auto lights = gpu::Buffer::create(context_, {.size = sizeof(shared::LightData) * shared::kMaxLights,
+                                                 .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                 .memory = gpu::MemoryUsage::Upload,
+                                                 .category = gpu::MemoryCategory::Uniforms,
+                                                 .name = "lights " + std::to_string(slot)});
+    if (!lights) return lights.error();
+    frameSlot.lights = std::move(lights).value();
+    frameSlot.set = frameTable_.allocate({gpu::bufferWrite(shared::kFrameUniformsBinding, frameSlot.uniforms.handle()),
+                                          gpu::bufferWrite(shared::kLightsBinding, frameSlot.lights.handle()),
+                                          gpu::bufferWrite(shared::kMaterialsBinding, scene_.materials.handle())},
+                                         "frame set " + std::to_string(slot));
+    slots_.push_back(std::move(frameSlot));
+  }
+
+  auto shadow = passes::ShadowPass::create(context_, layouts);
+  if (!shadow) return shadow.error();
+  shadowPass_ = std::move(shadow).value();
+  auto depth = passes::DepthPrepass::create(context_, layouts);
+  if (!depth) return depth.error();
+  depthPrepass_ = std::move(depth).value();
+  auto gbuffer = passes::GBufferPass::create(context_, layouts);
+  if (!gbuffer) return gbuffer.error();
+  gbufferPass_ = std::move(gbuffer).value();
+  auto lighting = passes::LightingPass::create(context_, layouts);
+  if (!lighting) return lighting.error();
+  lightingPass_ = std::move(lighting).value();
+  auto skybox = passes::SkyboxPass::create(context_, layouts);
+  if (!skybox) return skybox.error();
+  skyboxPass_ = std::move(skybox).value();
+  auto forward = passes::ForwardBlendPass::create(context_, layouts);
+  if (!forward) return forward.error();
+  forwardPass_ = std::move(forward).value();
+  auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat);
+  if (!tonemap) return tonemap.error();
+  tonemapPass_ = std::move(tonemap).value();
+  return resize(options.extent);
+}
+
+Status Renderer::resize(VkExtent2D extent) {
+  auto targets = RenderTargets::create(context_, extent, options_.shadowResolution);
+  if (!targets) return targets.error();
+  targets_ = std::move(targets).value();
+  // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
+  frame::RenderGraph scratch;
+  targets_.importInto(scratch, frameTargets_);
+  lightingPass_.bindTargets(frameTargets_);
+  tonemapPass_.bindTargets(frameTargets_);
+  const std::vector<gpu::DescriptorWrite> environmentWrites = {
+      gpu::imageWrite(shared::kShadowMapBinding, targets_.shadowMap().view(), shadowSampler_.get(),
+                      VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kIrradianceBinding, environment_.irradianceCube.view(), environment_.cubeSampler.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kPrefilteredBinding, environment_.prefilteredCube.view(), environment_.cubeSampler.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kBrdfLutBinding, environment_.brdfLut.view(), environment_.lutSampler.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kEnvironmentCubeBinding, environment_.environmentCube.view(), environment_.cubeSampler.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+  };
+  if (environmentSet_ == VK_NULL_HANDLE) {
+    environmentSet_ = environmentTable_.allocate(environmentWrites, "lighting environment set");
+  } else {
+    environmentTable_.update(environmentSet_, environmentWrites);
+  }
+  return success();
+}
+
+void Renderer::setExtraLights(std::uint32_t count, std::uint32_t seed) {
+  lights_ = sceneLights_;
+  if (count == 0) return;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const scene::Bounds bounds = scene_.bounds.valid() ? scene_.bounds : scene::Bounds{glm::vec3(-5.0f), glm::vec3(5.0f)};
+  const glm::vec3 size = bounds.maximum - bounds.minimum;
+  const float extent = std::max({size.x, size.z, 1.0f});
+  // Each light reaches ~1/4 of the scene; intensity keeps the lit floor at a similar brightness as N grows.
+  const float range = extent * 0.25f * std::sqrt(64.0f / static_cast<float>(std::max(count, 64u)));
+  const float intensity = range * range * 0.5f;
+  for (std::uint32_t index = 0; index < count && lights_.size() < shared::kMaxLights; ++index) {
+    const glm::vec3 position = bounds.minimum + glm::vec3(unit(random), 0.05f + 0.5f * unit(random), unit(random)) * size;
+    const float hue = unit(random) * 6.0f;
+    const glm::vec3 color = glm::clamp(glm::vec3(std::abs(hue - 3.0f) - 1.0f, 2.0f - std::abs(hue - 2.0f),
+                                                 2.0f - std::abs(hue - 4.0f)),
+                                       0.0f, 1.0f);
+    lights_.push_back({.position = position, .range = range, .color = color * intensity, .type = shared::kLightPoint,
+                       .direction = {0, -1, 0}, .spotScale = 1.0f, .spotOffset = 0.0f});
+  }
+}
+
+void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& settings, std::uint32_t slot) {
+  const VkExtent2D extent = targets_.extent();
+  const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
+  shared::FrameUniforms& u = uniforms_;
+  u.view = camera.view();
+  u.projection = camera.projection(aspect);
+  u.viewProjection = u.projection * u.view;
+  u.inverseViewProjection = glm::inverse(u.viewProjection);
+
+  const glm::vec3 towardsSun = sunDirection(settings.sun);
+  const float sceneRadius = scene_.bounds.valid() ? scene_.bounds.radius() : 10.0f;
+  const float shadowDistance =
+      settings.shadowDistance > 0.0f ? settings.shadowDistance
+                                     : std::min(camera.zfar > 0.0f ? camera.zfar : 1e30f,
+                                                glm::length(camera.eye - scene_.bounds.center()) + sceneRadius);
+  const passes::Cascades cascades = passes::fitCascades({.view = u.view,
+                                                         .yfov = camera.yfov,
+                                                         .aspect = aspect,
+                                                         .znear = camera.znear,
+                                                         .shadowDistance = std::max(shadowDistance, camera.znear * 4.0f),
+                                                         .towardsSun = towardsSun,
+                                                         .sceneBounds = scene_.bounds,
+                                                         .resolution = options_.shadowResolution});
+  for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
+    u.cascadeViewProjection[cascade] = cascades.viewProjection[cascade];
+    u.cascadeSplits[static_cast<int>(cascade)] = cascades.splitDistance[cascade];
+  }
+  u.cameraPosition = glm::vec4(camera.eye, 1.0f);
+  u.sunDirection = glm::vec4(towardsSun, settings.sun.illuminanceLux);
+  // The shader scales the base texel size by 2^cascade; cascades grow roughly that fast (checked in tests).
+  u.sunColor = glm::vec4(1.0f, 1.0f, 1.0f, cascades.texelWorldSize[0]);
+  u.viewport = glm::vec4(static_cast<float>(extent.width), static_cast<float>(extent.height),
+                         1.0f / static_cast<float>(extent.width), 1.0f / static_cast<float>(extent.height));
+  u.environment = glm::vec4(settings.iblIntensity, static_cast<float>(environment_.prefilteredMips),
+                            glm::radians(settings.environmentRotationDegrees - 90.0f), std::exp2(settings.exposureEv));
+  u.shadowParameters = glm::vec4(1.0f / static_cast<float>(options_.shadowResolution), 1.5f, camera.znear, camera.zfar);
+  u.lightCount = static_cast<std::uint32_t>(lights_.size());
+  u.debugView = settings.debugView;
+  u.tonemapper = settings.tonemapper;
+  u.flags = (settings.shadows && settings.sun.enabled ? shared::kFlagShadows : 0u) |
+            (settings.imageBasedLighting ? shared::kFlagImageBasedLighting : 0u) |
+            (settings.multiScatter ? shared::kFlagMultiScatter : 0u) | (settings.sun.enabled ? shared::kFlagSun : 0u) |
+            (settings.gammaOutput ? shared::kFlagGammaOutput : 0u);
+
+  FrameSlot& frameSlot = slots_[slot];
+  std::memcpy(frameSlot.uniforms.mapped(), &u, sizeof(u));
+  frameSlot.uniforms.flush();
+  if (!lights_.empty()) {
+    std::memcpy(frameSlot.lights.mapped(), lights_.data(), lights_.size() * sizeof(shared::LightData));
+    frameSlot.lights.flush();
+  }
+}
+
+void Renderer::collectDraws(const CameraState& camera) {
+  passFrame_.opaqueDraws.clear();
+  passFrame_.blendDraws.clear();
+  const Frustum frustum = frustumFrom(uniforms_.viewProjection, camera.zfar <= 0.0f);
+  auto distanceSquared = [&](const upload::GpuDraw* draw) {
+    const glm::vec3 offset = draw->worldBounds.center() - camera.eye;
+    return glm::dot(offset, offset);
+  };
+  for (const upload::GpuDraw& draw : scene_.opaqueDraws) {
+    if (intersects(frustum, draw.worldBounds)) passFrame_.opaqueDraws.push_back(&draw);
+  }
+  for (const upload::GpuDraw& draw : scene_.blendDraws) {
+    if (intersects(frustum, draw.worldBounds)) passFrame_.blendDraws.push_back(&draw);
+  }
+  // Opaque front to back (early depth rejection); blended back to front (correct "over" compositing).
+  std::sort(passFrame_.opaqueDraws.begin(), passFrame_.opaqueDraws.end(),
+            [&](auto a, auto b) { return distanceSquared(a) < distanceSquared(b); });
+  std::sort(passFrame_.blendDraws.begin(), passFrame_.blendDraws.end(),
+            [&](auto a, auto b) { return distanceSquared(a) > distanceSquared(b); });
+  passFrame_.cascadeDraws.assign(shared::kCascadeCount, {});
+  for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
+    // The cascade box spans the whole scene along the light, so casters outside the view still cast.
+    const Frustum box = frustumFrom(uniforms_.cascadeViewProjection[cascade], false);
+    for (const upload::GpuDraw& draw : scene_.opaqueDraws) {
+      if (intersects(box, draw.worldBounds)) passFrame_.cascadeDraws[cascade].push_back(&draw);
+    }
+  }
+}
+
+void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& output, const CameraState& camera,
+                          const RenderSettings& settings, std::uint32_t slot) {
+  SALAMANDER_CHECK(slot < slots_.size(), "frame slot out of range");
+  updateUniforms(camera, settings, slot);
+  collectDraws(camera);
+  passFrame_.scene = &scene_;
+  passFrame_.frameSet = slots_[slot].set;
+  passFrame_.environmentSet = environmentSet_;
+  passFrame_.uniforms = &uniforms_;
+  targets_.importInto(graph, frameTargets_);
+  frameTargets_.output = output;
+
+  shadowPass_.addTo(graph, frameTargets_, passFrame_, (uniforms_.flags & shared::kFlagShadows) != 0);
+  depthPrepass_.addTo(graph, frameTargets_, passFrame_);
+  gbufferPass_.addTo(graph, frameTargets_, passFrame_);
+  lightingPass_.addTo(graph, frameTargets_, passFrame_);
+  skyboxPass_.addTo(graph, frameTargets_, passFrame_);
+  forwardPass_.addTo(graph, frameTargets_, passFrame_);
+  tonemapPass_.addTo(graph, frameTargets_, passFrame_);
+}
+
+void Renderer::finishFrame(const frame::RenderGraph& graph) { targets_.rememberStates(graph, frameTargets_); }
+
+}  // namespace salamander::renderer

@@ -1,0 +1,101 @@
+// 3 FRAME: assembles one frame. Owns the passes, the render targets, and the per-frame-in-flight uniform
+// and light buffers; decides which passes run, in what order, with what inputs:
+//   shadow cascades -> depth prepass -> gbuffer -> lighting (fragment or compute) -> skybox ->
+//   forward blend -> tonemap -> (caller: readback or present)
+// It declares passes into a RenderGraph; it records no barrier itself.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/result.h"
+#include "frame/render_graph.h"
+#include "gpu/descriptors.h"
+#include "passes/common/frame_targets.h"
+#include "passes/common/pass_frame.h"
+#include "passes/depth_prepass/depth_prepass.h"
+#include "passes/forward_blend/forward_pass.h"
+#include "passes/gbuffer/gbuffer_pass.h"
+#include "passes/ibl_bake/environment.h"
+#include "passes/lighting/lighting_pass.h"
+#include "passes/shadow/shadow_pass.h"
+#include "passes/skybox/skybox_pass.h"
+#include "passes/tonemap/tonemap_pass.h"
+#include "renderer/camera.h"
+#include "renderer/render_settings.h"
+#include "renderer/render_targets.h"
+
+namespace salamander::renderer {
+
+struct RendererOptions {
+  VkExtent2D extent{1280, 720};
+  VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;
+  std::uint32_t framesInFlight = 2;
+  std::uint32_t shadowResolution = 2048;
+};
+
+class Renderer {
+ public:
+  // `scene` and `environment` must outlive the renderer.
+  static Result<std::unique_ptr<Renderer>> create(gpu::GpuContext& context, const upload::GpuScene& scene,
+                                                  const passes::Environment& environment, const RendererOptions& options);
+
+  // Recreates the size-dependent targets. No frame may be in flight.
+  Status resize(VkExtent2D extent);
+
+  // Extra point lights (`--lights N`), placed deterministically from `seed` inside the scene bounds.
+  void setExtraLights(std::uint32_t count, std::uint32_t seed);
+
+  // Declares this frame's passes into `graph`, ending with the tone-mapped image in `output` (imported by
+  // the caller). `slot` is the frame-in-flight index whose previous use has completed.
+  void buildFrame(frame::RenderGraph& graph, const passes::TargetImage& output, const CameraState& camera,
+                  const RenderSettings& settings, std::uint32_t slot);
+  // After the graph ran: carries the targets' final states into the next frame.
+  void finishFrame(const frame::RenderGraph& graph);
+
+  [[nodiscard]] VkExtent2D extent() const { return targets_.extent(); }
+  [[nodiscard]] const shared::FrameUniforms& uniforms() const { return uniforms_; }
+  [[nodiscard]] std::size_t lightCount() const { return lights_.size(); }
+  [[nodiscard]] VkDeviceSize renderTargetBytes() const { return targets_.bytes(); }
+
+ private:
+  Renderer(gpu::GpuContext& context, const upload::GpuScene& scene, const passes::Environment& environment)
+      : context_(context), scene_(scene), environment_(environment) {}
+  Status initialize(const RendererOptions& options);
+  void updateUniforms(const CameraState& camera, const RenderSettings& settings, std::uint32_t slot);
+  void collectDraws(const CameraState& camera);
+
+  gpu::GpuContext& context_;
+  const upload::GpuScene& scene_;
+  const passes::Environment& environment_;
+  RendererOptions options_;
+
+  gpu::DescriptorTable frameTable_;        // set 0
+  gpu::DescriptorTable environmentTable_;  // set 2
+  VkDescriptorSet environmentSet_ = VK_NULL_HANDLE;
+  gpu::UniqueSampler shadowSampler_;
+  struct FrameSlot {
+    gpu::Buffer uniforms;
+    gpu::Buffer lights;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+  };
+  std::vector<FrameSlot> slots_;
+
+  RenderTargets targets_;
+  passes::ShadowPass shadowPass_;
+  passes::DepthPrepass depthPrepass_;
+  passes::GBufferPass gbufferPass_;
+  passes::LightingPass lightingPass_;
+  passes::SkyboxPass skyboxPass_;
+  passes::ForwardBlendPass forwardPass_;
+  passes::TonemapPass tonemapPass_;
+
+  std::vector<shared::LightData> lights_;  // scene lights + extra lights
+  std::vector<shared::LightData> sceneLights_;
+  // Valid from buildFrame() until the graph has executed (the passes' record functions refer to them).
+  shared::FrameUniforms uniforms_{};
+  passes::FrameTargets frameTargets_;
+  passes::PassFrame passFrame_;
+};
+
+}  // namespace salamander::renderer

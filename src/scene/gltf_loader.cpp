@@ -1,0 +1,198 @@
+// loadGltf: reads the file, runs the JSON pre-pass, lets tinygltf parse, then converts (see gltf_internal.h
+// for the stages). This is the one translation unit that compiles tinygltf's implementation.
+#define TINYGLTF_IMPLEMENTATION
+#include "scene/gltf_internal.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <thread>
+
+#include "core/log.h"
+#include "scene/gltf_loader.h"
+
+namespace salamander::scene {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// extensionsRequired we can honour; anything else must fail the load (glTF: a client that does not support a
+// required extension must not load the asset). tinygltf 2.7 only records the list.
+constexpr std::array<std::string_view, 6> kSupportedRequiredExtensions = {
+    "KHR_lights_punctual",        "KHR_texture_transform", "KHR_materials_emissive_strength",
+    "KHR_draco_mesh_compression", "EXT_texture_webp",      "KHR_mesh_quantization"};
+
+constexpr std::uint32_t kJsonChunkType = 0x4E4F534A;  // "JSON"
+
+Result<std::vector<std::uint8_t>> readWholeFile(const std::filesystem::path& path, const std::string& file) {
+  std::error_code code;
+  const auto status = std::filesystem::status(path, code);
+  if (code || !std::filesystem::exists(status)) return makeError("{}: file not found", file);
+  if (std::filesystem::is_directory(status)) return makeError("{}: is a directory, not a glTF file", file);
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) return makeError("{}: cannot be opened", file);
+  stream.seekg(0, std::ios::end);
+  const std::streamoff size = stream.tellg();
+  stream.seekg(0, std::ios::beg);
+  if (size < 0) return makeError("{}: cannot be read", file);
+  if (size == 0) return makeError("{}: empty file", file);
+  // tinygltf takes sizes as unsigned int.
+  if (static_cast<std::uint64_t>(size) > std::numeric_limits<unsigned>::max()) {
+    return makeError("{}: larger than 4 GiB", file);
+  }
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  if (!stream.read(reinterpret_cast<char*>(bytes.data()), size)) return makeError("{}: cannot be read", file);
+  return bytes;
+}
+
+bool hasGlbExtension(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char character) { return static_cast<char>(std::tolower(character)); });
+  return extension == ".glb";
+}
+
+std::uint32_t readU32(const std::vector<std::uint8_t>& bytes, std::size_t offset) {
+  std::uint32_t value = 0;
+  std::memcpy(&value, bytes.data() + offset, 4);
+  return value;
+}
+
+// The JSON chunk of a .glb whose header is sound; nothing when it is not (tinygltf then reports why).
+std::optional<std::string_view> glbJsonChunk(const std::vector<std::uint8_t>& bytes) {
+  if (bytes.size() < 20 || std::memcmp(bytes.data(), "glTF", 4) != 0) return std::nullopt;
+  const std::uint64_t declaredLength = readU32(bytes, 8);
+  const std::uint64_t jsonLength = readU32(bytes, 12);
+  if (readU32(bytes, 16) != kJsonChunkType || declaredLength > bytes.size() || 20 + jsonLength > declaredLength) {
+    return std::nullopt;
+  }
+  return std::string_view(reinterpret_cast<const char*>(bytes.data()) + 20, static_cast<std::size_t>(jsonLength));
+}
+
+// tinygltf looks for external buffers in the base directory and then in the working directory; only the
+// former is the file's, so the latter is refused (a load must not depend on where the program runs).
+bool fileExistsInBase(const std::string& absolutePath, void* userData) {
+  const std::string& base = *static_cast<const std::string*>(userData);
+  if (absolutePath.rfind(base, 0) != 0) return false;
+  return tinygltf::FileExists(absolutePath, nullptr);
+}
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  std::replace(text.begin(), text.end(), '\n', ';');
+  return text;
+}
+
+}  // namespace
+
+Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options) {
+  using namespace gltf;
+  const Clock::time_point parseStart = Clock::now();
+  const std::string file = displayPath(path);
+  auto withFile = [&file](const Error& error) { return makeError("{}: {}", file, error.message); };
+
+  auto read = readWholeFile(path, file);
+  if (!read.ok()) return read.error();
+  std::vector<std::uint8_t> bytes = std::move(read).value();
+  const bool binary = hasGlbExtension(path) || (bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0);
+
+  std::optional<std::string_view> json;
+  if (binary) {
+    json = glbJsonChunk(bytes);
+  } else {
+    json = std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  }
+  JsonPrepass prepass;
+  if (json) {
+    auto prepared = prepareJson(*json);
+    if (!prepared.ok()) return withFile(prepared.error());
+    prepass = std::move(prepared).value();
+  }
+
+  std::error_code code;
+  std::filesystem::path absolute = std::filesystem::absolute(path, code);
+  if (code) absolute = path;
+  const std::filesystem::path baseDirectory = absolute.parent_path();
+  std::string baseString = baseDirectory.string();
+
+  tinygltf::TinyGLTF parser;
+  parser.SetImageLoader(&keepEncodedImage, nullptr);
+  tinygltf::FsCallbacks callbacks{&fileExistsInBase, &tinygltf::ExpandFilePath, &tinygltf::ReadWholeFile,
+                                  &tinygltf::WriteWholeFile, &baseString};
+  parser.SetFsCallbacks(callbacks);
+  tinygltf::Model model;
+  std::string parseError;
+  std::string parseWarning;
+  bool parsed = false;
+  try {
+    if (binary) {
+      std::vector<std::uint8_t> rewritten;
+      if (prepass.changed) rewritten = replaceGlbJson(bytes, json->size(), prepass.json);
+      const std::vector<std::uint8_t>& container = prepass.changed ? rewritten : bytes;
+      parsed = parser.LoadBinaryFromMemory(&model, &parseError, &parseWarning, container.data(),
+                                           static_cast<unsigned>(container.size()), baseString);
+    } else {
+      const char* text = prepass.changed ? prepass.json.data() : json->data();
+      const std::size_t length = prepass.changed ? prepass.json.size() : json->size();
+      if (length > std::numeric_limits<unsigned>::max()) return makeError("{}: JSON larger than 4 GiB", file);
+      parsed = parser.LoadASCIIFromString(&model, &parseError, &parseWarning, text, static_cast<unsigned>(length),
+                                          baseString);
+    }
+  } catch (const std::exception& exception) {  // tinygltf uses vector::at and may throw on malformed input
+    parsed = false;
+    parseError = exception.what();
+  }
+  if (!parsed) {
+    return makeError("{}: tinygltf: {}", file, parseError.empty() ? "failed without a message" : trimmed(parseError));
+  }
+  bytes = {};
+  prepass.json = {};
+
+  for (const std::string& extension : model.extensionsRequired) {
+    if (std::find(kSupportedRequiredExtensions.begin(), kSupportedRequiredExtensions.end(), extension) ==
+        kSupportedRequiredExtensions.end()) {
+      return makeError("{}: requires the extension {}, which is not supported", file, extension);
+    }
+  }
+
+  CpuScene scene;
+  scene.name = displayPath(path.stem());
+  Warnings warnings(file, scene.warnings);
+  if (!parseWarning.empty()) warnings.add(fmt::format("tinygltf: {}", trimmed(parseWarning)));
+  scene.timings.parseMs = millisecondsSince(parseStart);
+
+  // Images decode on worker threads while the rest is converted here.
+  const unsigned threads = options.decodeThreads != 0 ? options.decodeThreads
+                                                      : std::max(1u, std::thread::hardware_concurrency());
+  ImageDecoder decoder(collectImages(model, prepass, baseDirectory), threads);
+
+  const Clock::time_point processStart = Clock::now();
+  if (auto status = loadMaterials(model, scene, warnings); !status.ok()) return withFile(status.error());
+  if (auto status = loadMeshes(model, prepass, scene, warnings); !status.ok()) return withFile(status.error());
+  if (auto status = loadNodes(model, options.sceneIndex, scene, warnings); !status.ok()) {
+    return withFile(status.error());
+  }
+  scene.timings.processMs = millisecondsSince(processStart);
+  scene.timings.decodeMs = decoder.finish(scene.images, warnings);
+
+  if (scene.triangleCount() == 0) warnings.add("the scene has no triangles to draw");
+  std::string problem;
+  if (!validateScene(scene, &problem)) return makeError("{}: the loaded scene is inconsistent: {}", file, problem);
+
+  log::info("{}: {} meshes, {} primitives, {} instances, {} triangles, {} images, {} lights "
+            "(parse {:.1f} ms, decode {:.1f} ms, process {:.1f} ms)",
+            file, scene.meshes.size(), scene.primitiveCount(), scene.instances.size(), scene.triangleCount(),
+            scene.images.size(), scene.lights.size(), scene.timings.parseMs, scene.timings.decodeMs,
+            scene.timings.processMs);
+  return scene;
+}
+
+}  // namespace salamander::scene

@@ -1,0 +1,236 @@
+#include "upload/gpu_scene.h"
+
+#include <chrono>
+#include <map>
+
+#include "core/log.h"
+#include "gpu/upload.h"
+#include "shared/bindings.h"
+
+namespace salamander::upload {
+
+namespace {
+
+using shared::MaterialData;
+
+VkFilter toVulkan(scene::Filter filter) { return filter == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
+
+VkSamplerAddressMode toVulkan(scene::Wrap wrap) {
+  switch (wrap) {
+    case scene::Wrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    case scene::Wrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    case scene::Wrap::Repeat: break;
+  }
+  return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+}
+
+shared::TextureTransform toShared(const scene::TextureSlot& slot) {
+  const glm::mat3 matrix = slot.transform.matrix();
+  // glm is column-major: matrix[column][row].
+  return {.row0 = {matrix[0][0], matrix[1][0], matrix[2][0], static_cast<float>(slot.texCoord)},
+          .row1 = {matrix[0][1], matrix[1][1], matrix[2][1], 0.0f}};
+}
+
+MaterialData toShared(const scene::Material& material) {
+  MaterialData data{
+      .baseColorFactor = material.baseColorFactor,
+      .emissiveFactor = material.emissiveFactor * material.emissiveStrength,
+      .metallicFactor = material.metallicFactor,
+      .roughnessFactor = material.roughnessFactor,
+      .normalScale = material.normalScale,
+      .occlusionStrength = material.occlusionStrength,
+      .alphaCutoff = material.alphaCutoff,
+      .alphaMode = static_cast<std::uint32_t>(material.alphaMode),
+      .doubleSided = material.doubleSided ? 1u : 0u,
+      .textureFlags = 0,
+      .padding = 0,
+  };
+  const scene::TextureSlot* slots[5] = {&material.baseColor, &material.metallicRoughness, &material.normal,
+                                        &material.occlusion, &material.emissive};
+  const std::uint32_t flags[5] = {shared::kHasBaseColorTexture, shared::kHasMetallicRoughnessTexture,
+                                  shared::kHasNormalTexture, shared::kHasOcclusionTexture, shared::kHasEmissiveTexture};
+  for (int slot = 0; slot < 5; ++slot) {
+    data.transforms[slot] = toShared(*slots[slot]);
+    if (slots[slot]->texture >= 0) data.textureFlags |= flags[slot];
+  }
+  return data;
+}
+
+template <typename T>
+std::span<const std::uint8_t> bytesOf(const std::vector<T>& values) {
+  return {reinterpret_cast<const std::uint8_t*>(values.data()), values.size() * sizeof(T)};
+}
+
+}  // namespace
+
+Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScene& cpu) {
+  const auto start = std::chrono::steady_clock::now();
+  GpuScene gpuScene;
+  gpu::Uploader uploader(context);
+
+  // --- geometry. Empty scenes still get one-element buffers so that descriptors stay valid.
+  {
+    const std::size_t vertexBytes = std::max<std::size_t>(cpu.vertices.size(), 1) * sizeof(scene::Vertex);
+    auto vertices = gpu::Buffer::create(context, {.size = vertexBytes,
+                                                  .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                  .category = gpu::MemoryCategory::Geometry,
+                                                  .name = cpu.name + " vertices"});
+    if (!vertices) return vertices.error();
+    gpuScene.vertices = std::move(vertices).value();
+    const std::size_t indexBytes = std::max<std::size_t>(cpu.indices.size(), 1) * sizeof(std::uint32_t);
+    auto indices = gpu::Buffer::create(context, {.size = indexBytes,
+                                                 .usage = VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                 .category = gpu::MemoryCategory::Geometry,
+                                                 .name = cpu.name + " indices"});
+    if (!indices) return indices.error();
+    gpuScene.indices = std::move(indices).value();
+    SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.vertices, 0, bytesOf(cpu.vertices)));
+    SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.indices, 0, bytesOf(cpu.indices)));
+  }
+
+  // --- textures: one GPU image per (image, colour space) actually used by a material slot.
+  const std::uint8_t white[4] = {255, 255, 255, 255};
+  const std::uint8_t flatNormal[4] = {128, 128, 255, 255};
+  auto createTexture = [&](std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> pixels, bool srgb,
+                           const std::string& name) -> Result<std::uint32_t> {
+    const VkExtent2D extent{width, height};
+    auto image = gpu::Image::create(context, {.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
+                                              .extent = extent,
+                                              .mipLevels = gpu::mipCountFor(extent),
+                                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                              .category = gpu::MemoryCategory::Textures,
+                                              .name = name});
+    if (!image) return image.error();
+    SALAMANDER_TRY(uploader.uploadImage(*image, pixels, true));
+    gpuScene.textures.push_back(std::move(image).value());
+    return static_cast<std::uint32_t>(gpuScene.textures.size() - 1);
+  };
+  auto whiteSrgb = createTexture(1, 1, white, true, "default white (sRGB)");
+  if (!whiteSrgb) return whiteSrgb.error();
+  auto whiteLinear = createTexture(1, 1, white, false, "default white");
+  if (!whiteLinear) return whiteLinear.error();
+  auto normalDefault = createTexture(1, 1, flatNormal, false, "default flat normal");
+  if (!normalDefault) return normalDefault.error();
+
+  std::map<std::pair<int, bool>, std::uint32_t> imageTextures;
+  auto textureFor = [&](const scene::TextureSlot& slot, bool srgb, std::uint32_t fallback) -> Result<std::pair<std::uint32_t, int>> {
+    if (slot.texture < 0) return std::pair<std::uint32_t, int>{fallback, -1};
+    const scene::Texture& texture = cpu.textures.at(static_cast<std::size_t>(slot.texture));
+    if (texture.image < 0) return std::pair<std::uint32_t, int>{fallback, texture.sampler};
+    const auto key = std::make_pair(texture.image, srgb);
+    if (auto found = imageTextures.find(key); found != imageTextures.end()) {
+      return std::pair<std::uint32_t, int>{found->second, texture.sampler};
+    }
+    const scene::Image& image = cpu.images.at(static_cast<std::size_t>(texture.image));
+    auto created = createTexture(image.width, image.height, image.rgba8, srgb, image.name);
+    if (!created) return created.error();
+    imageTextures[key] = *created;
+    return std::pair<std::uint32_t, int>{*created, texture.sampler};
+  };
+
+  // --- samplers: [0] default, then one per glTF sampler.
+  gpuScene.samplers.push_back(gpu::createSampler(context, {.anisotropy = true, .name = "default material sampler"}));
+  for (std::size_t index = 0; index < cpu.samplers.size(); ++index) {
+    const scene::Sampler& sampler = cpu.samplers[index];
+    gpuScene.samplers.push_back(gpu::createSampler(
+        context, {.magFilter = toVulkan(sampler.magFilter),
+                  .minFilter = toVulkan(sampler.minFilter),
+                  .mipmapMode = sampler.mipmapFilter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST
+                                                                               : VK_SAMPLER_MIPMAP_MODE_LINEAR,
+                  .addressU = toVulkan(sampler.wrapS),
+                  .addressV = toVulkan(sampler.wrapT),
+                  .maxLod = sampler.useMipmaps ? VK_LOD_CLAMP_NONE : 0.0f,
+                  .anisotropy = sampler.useMipmaps && sampler.minFilter == scene::Filter::Linear,
+                  .name = "sampler " + std::to_string(index)}));
+  }
+
+  // --- materials: the file's, then the glTF default material last.
+  std::vector<scene::Material> materials = cpu.materials;
+  materials.push_back(scene::Material{.name = "default material"});
+  std::vector<MaterialData> materialData;
+  for (const scene::Material& material : materials) materialData.push_back(toShared(material));
+  auto materialBuffer = gpu::Buffer::create(context, {.size = materialData.size() * sizeof(MaterialData),
+                                                      .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                      .category = gpu::MemoryCategory::Geometry,
+                                                      .name = cpu.name + " material table"});
+  if (!materialBuffer) return materialBuffer.error();
+  gpuScene.materials = std::move(materialBuffer).value();
+  SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.materials, 0, bytesOf(materialData)));
+
+  const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+  gpuScene.materialTable = gpu::DescriptorTable(
+      context,
+      {{shared::kBaseColorTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+       {shared::kMetallicRoughnessTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+       {shared::kNormalTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+       {shared::kOcclusionTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
+       {shared::kEmissiveTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}},
+      static_cast<std::uint32_t>(materials.size()), "material textures");
+  for (const scene::Material& material : materials) {
+    struct SlotSource {
+      const scene::TextureSlot* slot;
+      bool srgb;
+      std::uint32_t fallback;
+      std::uint32_t binding;
+    };
+    const SlotSource sources[5] = {
+        {&material.baseColor, true, *whiteSrgb, shared::kBaseColorTextureBinding},
+        {&material.metallicRoughness, false, *whiteLinear, shared::kMetallicRoughnessTextureBinding},
+        {&material.normal, false, *normalDefault, shared::kNormalTextureBinding},
+        {&material.occlusion, false, *whiteLinear, shared::kOcclusionTextureBinding},
+        {&material.emissive, true, *whiteSrgb, shared::kEmissiveTextureBinding},
+    };
+    std::vector<gpu::DescriptorWrite> writes;
+    for (const SlotSource& source : sources) {
+      auto texture = textureFor(*source.slot, source.srgb, source.fallback);
+      if (!texture) return texture.error();
+      const std::size_t sampler = texture->second < 0 ? 0 : static_cast<std::size_t>(texture->second) + 1;
+      writes.push_back(gpu::imageWrite(source.binding, gpuScene.textures[texture->first].view(),
+                                       gpuScene.samplers.at(sampler).get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    }
+    gpuScene.materialSets.push_back(gpuScene.materialTable.allocate(writes, "material " + material.name));
+  }
+  uploader.flush();
+
+  // --- draws
+  const std::uint32_t defaultMaterial = static_cast<std::uint32_t>(materials.size() - 1);
+  for (const scene::MeshInstance& instance : cpu.instances) {
+    const scene::Mesh& mesh = cpu.meshes.at(static_cast<std::size_t>(instance.mesh));
+    for (const scene::Primitive& primitive : mesh.primitives) {
+      if (primitive.indexCount == 0) continue;
+      const std::uint32_t materialIndex =
+          primitive.material < 0 ? defaultMaterial : static_cast<std::uint32_t>(primitive.material);
+      const scene::Material& material = materials[materialIndex];
+      GpuDraw draw{
+          .firstIndex = primitive.firstIndex,
+          .indexCount = primitive.indexCount,
+          .vertexOffset = static_cast<std::int32_t>(primitive.vertexOffset),
+          .material = materialIndex,
+          .world = instance.world,
+          .worldBounds = primitive.bounds.transformed(instance.world),
+          .doubleSided = material.doubleSided,
+          .mirrored = instance.mirrored,
+          .alphaMode = material.alphaMode,
+      };
+      (material.alphaMode == scene::AlphaMode::Blend ? gpuScene.blendDraws : gpuScene.opaqueDraws).push_back(draw);
+    }
+  }
+  gpuScene.lights = cpu.lights;
+  gpuScene.cameras = cpu.cameras;
+  gpuScene.bounds = cpu.bounds;
+  gpuScene.statistics = {.nodes = cpu.nodes.size(),
+                         .primitives = cpu.primitiveCount(),
+                         .triangles = cpu.triangleCount(),
+                         .materials = cpu.materials.size(),
+                         .textures = cpu.textures.size(),
+                         .uploadedBytes = uploader.bytesUploaded()};
+  gpuScene.timings.uploadMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  log::info("uploaded '{}': {} draws ({} blended), {} textures, {:.1f} MiB in {:.0f} ms", cpu.name,
+            gpuScene.opaqueDraws.size() + gpuScene.blendDraws.size(), gpuScene.blendDraws.size(), gpuScene.textures.size(),
+            static_cast<double>(uploader.bytesUploaded()) / (1024.0 * 1024.0), gpuScene.timings.uploadMs);
+  return gpuScene;
+}
+
+}  // namespace salamander::upload

@@ -1,0 +1,64 @@
+// 2 UPLOAD: CpuScene -> GpuScene. One device-local vertex buffer (read in shaders through its buffer device
+// address), one index buffer, the material table, textures with full mip chains, samplers, and one
+// descriptor set per material (lavapipe has no descriptor indexing). Draws are pre-sorted into the lists
+// the passes consume. Immutable after upload.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/result.h"
+#include "gpu/descriptors.h"
+#include "gpu/resources.h"
+#include "scene/cpu_scene.h"
+
+namespace salamander::upload {
+
+struct GpuDraw {
+  std::uint32_t firstIndex = 0;
+  std::uint32_t indexCount = 0;
+  std::int32_t vertexOffset = 0;
+  std::uint32_t material = 0;  // index into the material table (the default material is last)
+  glm::mat4 world{1.0f};
+  scene::Bounds worldBounds;
+  bool doubleSided = false;
+  bool mirrored = false;
+  scene::AlphaMode alphaMode = scene::AlphaMode::Opaque;
+};
+
+struct UploadTimings {
+  double uploadMs = 0.0;  // buffers + textures + mip generation, waited
+};
+
+struct GpuSceneStatistics {
+  std::size_t nodes = 0;
+  std::size_t primitives = 0;
+  std::size_t triangles = 0;  // as drawn (over instances)
+  std::size_t materials = 0;
+  std::size_t textures = 0;
+  std::uint64_t uploadedBytes = 0;
+};
+
+class GpuScene {
+ public:
+  static Result<GpuScene> upload(gpu::GpuContext& context, const scene::CpuScene& scene);
+
+  gpu::Buffer vertices;
+  gpu::Buffer indices;
+  gpu::Buffer materials;  // MaterialData[]
+  std::vector<gpu::Image> textures;
+  std::vector<gpu::UniqueSampler> samplers;  // [0] is the default sampler
+  gpu::DescriptorTable materialTable;          // set layout "material textures"
+  std::vector<VkDescriptorSet> materialSets;   // one per material table entry
+  std::vector<GpuDraw> opaqueDraws;  // OPAQUE and MASK
+  std::vector<GpuDraw> blendDraws;   // BLEND, sorted per frame by the forward pass
+  std::vector<scene::Light> lights;
+  std::vector<scene::Camera> cameras;
+  scene::Bounds bounds;
+  GpuSceneStatistics statistics;
+  UploadTimings timings;
+};
+
+}  // namespace salamander::upload
