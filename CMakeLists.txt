@@ -13,6 +13,8 @@ endif()
 
 option(SALAMANDER_WERROR "Treat warnings as errors" OFF)
 option(SALAMANDER_SANITIZE "Build the CPU-only libraries and unit tests with ASan+UBSan" OFF)
+# --- reliability (issue 7): libFuzzer targets, see tests/fuzz/CMakeLists.txt and scripts/fuzz.sh.
+option(SALAMANDER_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang and SALAMANDER_SANITIZE)" OFF)
 
 find_package(Vulkan REQUIRED)
 find_package(glfw3 REQUIRED)
@@ -82,3 +84,10 @@ target_link_libraries(salamander PRIVATE salamander_render CLI11::CLI11 benchmar
 
 enable_testing()
 add_subdirectory(tests)
+
+# --- reliability (issue 7): the loaders get libFuzzer's coverage instrumentation (the fuzz targets link them).
+if(SALAMANDER_FUZZ)
+  target_compile_options(salamander_core PRIVATE -fsanitize=fuzzer-no-link)
+  target_compile_options(salamander_scene PRIVATE -fsanitize=fuzzer-no-link)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -5,8 +5,14 @@ BUILD_TYPE ?= Release
 SANITIZE ?= OFF
 WERROR ?= $(if $(CI),ON,OFF)
 ARGS ?=
+# --- reliability (issue 7): `make test` also builds the CPU-only unit tests and the libFuzzer targets with
+# clang + ASan+UBSan in $(SANITIZE_BUILD_DIR) and runs them there (ctest labels unit and fuzz, each fuzz
+# target for $(FUZZ_SECONDS) s). SANITIZE_TESTS=OFF leaves this half out.
+SANITIZE_BUILD_DIR ?= build-asan
+SANITIZE_TESTS ?= ON
+FUZZ_SECONDS ?= 40
 
-.PHONY: all deps configure build run test clean
+.PHONY: all deps configure build run test clean sanitize-build
 
 all: build
 
@@ -23,8 +29,19 @@ build: configure
 run: build
 	@scripts/run-default.sh $(BUILD_DIR) $(ARGS)
 
-test: build
+test: build $(if $(filter ON,$(SANITIZE_TESTS)),sanitize-build)
 	@cd $(BUILD_DIR) && ctest --output-on-failure --timeout 900 $(if $(CTEST_ARGS),$(CTEST_ARGS),)
+ifeq ($(SANITIZE_TESTS),ON)
+	@cd $(SANITIZE_BUILD_DIR) && ctest --output-on-failure --timeout 900 -L 'unit|fuzz'
+endif
+
+# --- reliability (issue 7): only the targets the sanitizer half of `make test` runs (no shaders, no GPU tests).
+# -gline-tables-only: file:line in sanitizer reports at little build cost.
+sanitize-build: deps
+	@cmake -S . -B $(SANITIZE_BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
+	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-gline-tables-only -DSALAMANDER_SANITIZE=ON \
+	  -DSALAMANDER_FUZZ=ON -DSALAMANDER_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
+	@cmake --build $(SANITIZE_BUILD_DIR) --target unit_tests fuzz_gltf fuzz_image fuzz_hdr
 
 clean:
-	rm -rf $(BUILD_DIR) out
+	rm -rf $(BUILD_DIR) $(SANITIZE_BUILD_DIR) out

@@ -75,7 +75,8 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--gpu", options.gpuName, "prefer the Vulkan device whose name contains this text");
     command.add_option("--view", view, "debug view: " + renderer::allDebugViewNames());
     command.add_option("--tonemap", tonemap, "tone mapper: " + renderer::allTonemapperNames());
-    command.add_option("--exposure", options.settings.exposureEv, "exposure compensation in EV (output *= 2^EV)");
+    command.add_option("--exposure", options.settings.exposureEv, "exposure compensation in EV (output *= 2^EV)")
+        ->each([&](const std::string&) { options.exposureGiven = true; });
     command.add_option("--sun", sun, "\"azimuth,elevation,lux\" in degrees and lux, or off");
     command.add_option("--env-rotation", options.settings.environmentRotationDegrees,
                        "environment rotation in degrees about +Y, the Khronos Sample Viewer's convention (default 90)");
@@ -87,6 +88,8 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
                      "encode the output with plain gamma 2.2 like the Khronos Sample Viewer (instead of sRGB)");
     command.add_option("--shadow-resolution", options.shadowResolution, "shadow cascade size in texels (default 2048)");
     command.add_option("--env-size", options.environmentSize, "environment cube face size for the IBL bake");
+    // Hidden (empty group): forces GPU memory exhaustion for the reliability tests.
+    command.add_option("--memory-cap-mb", options.memoryCapMegabytes, "cap the GPU allocator at N MiB")->group("");
   };
   addCommon(app);
   app.add_flag("--headless", options.headless, "render offscreen without a window and write --out");
@@ -149,6 +152,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   }
   if (options.shadowResolution < 64 || options.shadowResolution > 8192) return fail("--shadow-resolution: 64..8192");
   if (options.extraLights > 8000) return fail("--lights: at most 8000");
+  if (options.memoryCapMegabytes > (1u << 24)) return fail("--memory-cap-mb: at most 16777216");
   return options;
 }
 

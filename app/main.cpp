@@ -5,6 +5,7 @@
 #include "app/run_headless.h"
 #include "core/log.h"
 #include "gpu/context.h"
+#include "stats/capture.h"
 
 int main(int argc, char** argv) {
   using namespace salamander;
@@ -19,9 +20,12 @@ int main(int argc, char** argv) {
     log::warn("no window could be opened; rendering headless instead");
   }
 
-  auto context = gpu::GpuContext::create({.validation = options->validation, .gpuName = options->gpuName});
+  auto context = gpu::GpuContext::create({.validation = options->validation,
+                                          .gpuName = options->gpuName,
+                                          .memoryCapBytes = options->memoryCapMegabytes << 20});
   if (!context) {
     log::error("{}", context.error().message);
+    if (stats::RenderDocCapture::loaded()) log::error("{}", stats::RenderDocCapture::unsupportedDeviceHint());
     return 1;
   }
   int result = 0;

@@ -34,8 +34,10 @@ struct Options {
   std::optional<renderer::SunSettings> sun;  // nullopt: from the scene or the default
   bool sunOff = false;
   renderer::RenderSettings settings;
+  bool exposureGiven = false;  // otherwise the built-in scene uses its own exposure (see scene_setup.cpp)
   std::uint32_t shadowResolution = 2048;
   std::uint32_t environmentSize = 0;  // 0: default bake settings
+  std::uint64_t memoryCapMegabytes = 0;  // hidden test option --memory-cap-mb: the allocator refuses beyond it
 };
 
 // Parses argv. Returns nullopt after printing help/version (exit 0) or an error (exitCode set non-zero).

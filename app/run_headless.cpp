@@ -6,6 +6,7 @@
 
 #include "app/report.h"
 #include "app/scene_setup.h"
+#include "app/window/headless_frames.h"
 #include "core/log.h"
 #include "output/headless_session.h"
 #include "renderer/camera.h"
@@ -79,7 +80,14 @@ int runHeadless(gpu::GpuContext& context, const Options& options) {
     return 1;
   }
   const std::uint32_t frames = options.frames ? options.frames : 4;
-  const output::ReadbackImage image = prepared->session->render(frames, prepared->camera, prepared->settings);
+  // --overlay and --capture (app/window/headless_frames.h); plain HeadlessSession::render() otherwise.
+  auto rendered = renderHeadlessFrames(context, *prepared->session, *prepared->scene, options, prepared->camera,
+                                       prepared->settings, frames);
+  if (!rendered) {
+    log::error("{}", rendered.error().message);
+    return 1;
+  }
+  const output::ReadbackImage& image = *rendered;
   const std::string path = options.outputPath.empty() ? "out/salamander.png" : options.outputPath;
   auto status = output::writePng(path, image.width, image.height, image.rgba8);
   if (!status) {
@@ -90,37 +98,7 @@ int runHeadless(gpu::GpuContext& context, const Options& options) {
   return finish(context, options, *prepared);
 }
 
-int runBench(gpu::GpuContext& context, const Options& options) {
-  auto prepared = prepare(context, options);
-  if (!prepared) {
-    log::error("{}", prepared.error().message);
-    return 1;
-  }
-  const std::uint32_t frames = options.frames ? options.frames : 200;
-  // Deterministic path: with --camera (or a scene camera) a slow sway around it, otherwise an orbit.
-  const renderer::CameraState base = prepared->camera;
-  const bool orbit = options.camera.empty() && prepared->scene->cpu.cameras.empty();
-  auto cameraAt = [&](std::uint32_t frame) {
-    renderer::CameraState camera = base;
-    const float t = static_cast<float>(frame) / static_cast<float>(std::max(frames, 1u));
-    if (orbit) {
-      const glm::vec3 offset = base.eye - base.target;
-      const float angle = t * 6.2831853f;
-      camera.eye = base.target + glm::vec3(offset.x * std::cos(angle) - offset.z * std::sin(angle), offset.y,
-                                           offset.x * std::sin(angle) + offset.z * std::cos(angle));
-    } else {
-      const glm::vec3 forward = base.target - base.eye;
-      const float angle = 0.05f * std::sin(t * 6.2831853f);
-      camera.target = base.eye + glm::vec3(forward.x * std::cos(angle) - forward.z * std::sin(angle), forward.y,
-                                           forward.x * std::sin(angle) + forward.z * std::cos(angle));
-    }
-    return camera;
-  };
-  prepared->session->render(options.warmupFrames, cameraAt, prepared->settings);
-  prepared->session->statistics().clear();
-  prepared->session->render(frames, cameraAt, prepared->settings);
-  return finish(context, options, *prepared);
-}
+// runBench: app/bench.cpp.
 
 int runIbl(gpu::GpuContext& context, const Options& options) {
   auto panorama = loadPanorama(options);

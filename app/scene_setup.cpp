@@ -25,17 +25,8 @@ Result<scene::HdrImage> loadPanorama(const Options& options) {
   return scene::loadHdr(options.environmentPath);
 }
 
-passes::EnvironmentSettings environmentSettingsFor(const Options& options, bool isLavapipe) {
+passes::EnvironmentSettings environmentSettingsFor(const Options& options, bool /*isLavapipe*/) {
   passes::EnvironmentSettings settings;
-  if (isLavapipe) {
-    // CPU rasterizer: smaller maps and fewer samples keep the bake to a few seconds.
-    settings.cubeSize = 128;
-    settings.prefilteredSize = 64;
-    settings.irradianceSize = 16;
-    settings.specularSamples = 128;
-    settings.irradianceSamples = 256;
-    settings.brdfSamples = 256;
-  }
   if (options.environmentSize > 0) {
     settings.cubeSize = options.environmentSize;
     settings.prefilteredSize = std::max(16u, options.environmentSize / 2);
@@ -88,6 +79,8 @@ renderer::RenderSettings initialSettings(const Options& options, const LoadedSce
     }
   }
   if (options.sunOff) settings.sun.enabled = false;
+  // The built-in scene's lights are set for an exposure of about 1/4 (src/scene/default_scene.cpp).
+  if (scene.builtIn && !options.exposureGiven) settings.exposureEv = -2.0f;
   return settings;
 }
 

@@ -4,7 +4,7 @@
 # prints the list for the user and fails.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config clang
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslc spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev libwebp-dev
   libimgui-dev libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev

@@ -8,7 +8,8 @@ get_filename_component(SALAMANDER_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOL
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
 add_executable(unit_tests ${UNIT_TEST_SOURCES} support/test_paths.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(unit_tests PRIVATE salamander_scene salamander_gpu GTest::gtest_main)
+# salamander_render for the CPU-only camera, culling and cascade-fitting math (tests/unit/{camera,culling,cascades}_test).
+target_link_libraries(unit_tests PRIVATE salamander_scene salamander_gpu salamander_render GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
   SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -20,10 +21,33 @@ set(GPU_TEST_ENVIRONMENT "VK_DRIVER_FILES=${LAVAPIPE_ICD}" "LP_NUM_THREADS=2")
 file(GLOB GPU_TEST_SOURCES CONFIGURE_DEPENDS gpu/*.cpp)
 if(GPU_TEST_SOURCES)
   add_executable(gpu_tests ${GPU_TEST_SOURCES} support/test_paths.cpp support/gpu_test_support.cpp
-    support/render_helpers.cpp)
+    support/render_helpers.cpp support/image_metrics.cpp)
   target_include_directories(gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(gpu_tests PRIVATE salamander_render GTest::gtest_main)
   target_compile_definitions(gpu_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
+    SALAMANDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
+endif()
+
+# --- Window mode and RenderDoc capture (issue "The application a graphics programmer uses") ---
+# window_under_xvfb: the Window* GPU tests on a private X server (tests/capture/run_under_xvfb.py runs
+# xvfb-run -a; skipped with a message when xvfb-run is missing). renderdoc_capture: renderdoccmd captures
+# a headless run of the real binary and the .rdc is checked with python3-renderdoc (skipped when either
+# is missing). Both use the system interpreter, where Debian installs the renderdoc module.
+find_program(SALAMANDER_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SALAMANDER_SYSTEM_PYTHON)
+  find_program(SALAMANDER_SYSTEM_PYTHON python3)
+endif()
+if(SALAMANDER_SYSTEM_PYTHON AND TARGET gpu_tests)
+  add_test(NAME window_under_xvfb
+    COMMAND ${SALAMANDER_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/capture/run_under_xvfb.py
+            $<TARGET_FILE:gpu_tests> --gtest_filter=Window*)
+  set_tests_properties(window_under_xvfb PROPERTIES LABELS "gpu;window" SKIP_RETURN_CODE 77 TIMEOUT 900
+    ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
+  add_test(NAME renderdoc_capture
+    COMMAND ${SALAMANDER_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/capture/check_capture.py
+            $<TARGET_FILE:salamander> $<TARGET_FILE:gpu_tests> ${CMAKE_BINARY_DIR}/test-output/renderdoc)
+  set_tests_properties(renderdoc_capture PROPERTIES LABELS "gpu;capture" SKIP_RETURN_CODE 77 TIMEOUT 900
+    ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
 endif()

@@ -39,14 +39,30 @@ uint cascadeFor(float viewDistance) {
   return kCascadeCount - 1u;
 }
 
+// World units per shadow texel of `cascade`. Its view-projection is orthographic (a rotation, then a scale
+// of 1 / radius in x), so the length of its first row is NDC units per world unit, and a texel is
+// 2 / resolution NDC units. Exact per cascade: cascades do not grow by a fixed factor (the last one is
+// often ~2x larger than 2^cascade times the first).
+float cascadeTexelWorldSize(uint cascade) {
+  mat4 m = frame.cascadeViewProjection[cascade];
+  return 2.0 * frame.shadowParameters.x / length(vec3(m[0][0], m[1][0], m[2][0]));
+}
+
 // Fraction of sunlight reaching `position` (1 = lit), PCF over a 4x4 grid of bilinear comparisons.
 float sunVisibility(vec3 position, vec3 normal) {
   if ((frame.flags & kFlagShadows) == 0u) return 1.0;
   float viewDistance = -(frame.view * vec4(position, 1.0)).z;
   uint cascade = cascadeFor(viewDistance);
-  // Normal offset scaled by the cascade's texel size keeps acne away on slopes without peter-panning.
-  float texelWorld = frame.sunColor.w * float(1u << cascade);
-  vec3 offsetPosition = position + normal * texelWorld * 1.5;
+  // Normal offset against acne. The PCF kernel compares this point's depth with the receiver's own depth
+  // up to 2.5 texels away, where a surface tilted by angle t from the light is nearer to it by
+  // 2.5 texels * cot(t); the rasterizer's slope-scaled bias covers ~1.5 texels * cot(t) (less when the
+  // slope runs diagonally in the map), and lifting the point by d along the normal covers d / sin(t)
+  // texels * cot(t)... i.e. d >= (2.5 - bias) * cos(t) texels. 1 + 1.5 sin(angle between n and l) texels
+  // satisfies that at every angle with margin, and stays one texel (no peter-panning) under a light
+  // straight above.
+  float NdotL = clamp(dot(normal, frame.sunDirection.xyz), 0.0, 1.0);
+  float offsetTexels = 1.0 + 1.5 * sqrt(1.0 - NdotL * NdotL);
+  vec3 offsetPosition = position + normal * cascadeTexelWorldSize(cascade) * offsetTexels;
   vec4 shadowClip = frame.cascadeViewProjection[cascade] * vec4(offsetPosition, 1.0);
   vec3 shadowCoord = shadowClip.xyz / shadowClip.w;
   vec2 uv = shadowCoord.xy * 0.5 + 0.5;
@@ -96,35 +112,36 @@ vec3 sunLight(Surface surface, vec3 v) {
                       frame.sunColor.rgb * frame.sunDirection.w * visibility);
 }
 
-// Split-sum IBL (Karis 2013) with the single/multiple-scattering split of Fdez-Aguera (2019), as in
-// the Khronos Sample Viewer. With multi-scatter off, the classic single-scatter split sum remains.
-vec3 imageBasedLight(Surface surface, vec3 v) {
-  if ((frame.flags & kFlagImageBasedLighting) == 0u) return vec3(0.0);
-  vec3 n = surface.normal;
-  float NdotV = clamp(dot(n, v), 1e-4, 1.0);
-  float roughness = clamp(surface.roughness, 0.0, 1.0);
-  vec3 f0 = mix(vec3(0.04), surface.baseColor, surface.metallic);
-  vec3 diffuseColor = mix(surface.baseColor, vec3(0.0), surface.metallic);
-  vec2 fab = texture(brdfLut, vec2(NdotV, roughness)).rg;
+// The split-sum specular weight F0 * A + B (Karis 2013) with the roughness-dependent Fresnel of Fdez-Aguera
+// (2019), plus with multi-scatter on his multiple-scattering term FmsEms, which restores the energy that
+// single-scattering GGX loses on rough surfaces. The Khronos Sample Viewer's getIBLGGXFresnel.
+vec3 iblSpecularWeight(vec3 f0, float NdotV, float roughness, vec2 fab) {
   vec3 Fr = max(vec3(1.0 - roughness), f0) - f0;
   vec3 kS = f0 + Fr * pow(1.0 - NdotV, 5.0);
   vec3 FssEss = kS * fab.x + fab.y;
+  if ((frame.flags & kFlagMultiScatter) == 0u) return FssEss;
+  float Ems = 1.0 - (fab.x + fab.y);
+  vec3 Favg = f0 + (1.0 - f0) / 21.0;
+  return FssEss + Ems * FssEss * Favg / (1.0 - Favg * Ems);
+}
+
+// Image-based light as the Khronos Sample Viewer composes it (pbr.frag): a dielectric (F0 0.04) whose
+// diffuse irradiance * baseColor is covered by its specular in proportion to the specular weight, and a
+// metal (F0 = baseColor) that is specular only, mixed linearly by metallic; occlusion scales both.
+// Mip m of the prefiltered cube holds roughness m / (mips - 1) (environment.h), so lod = roughness * (mips - 1).
+vec3 imageBasedLight(Surface surface, vec3 v) {
+  if ((frame.flags & kFlagImageBasedLighting) == 0u) return vec3(0.0);
+  vec3 n = surface.normal;
+  float NdotV = clamp(dot(n, v), 0.0, 1.0);
+  float roughness = clamp(surface.roughness, 0.0, 1.0);
+  vec2 fab = texture(brdfLut, vec2(NdotV, roughness)).rg;
   vec3 irradiance = texture(irradianceMap, environmentDirection(n)).rgb;
   float lod = roughness * (frame.environment.y - 1.0);
-  vec3 reflected = reflect(-v, n);
-  vec3 specularLight = textureLod(prefilteredMap, environmentDirection(reflected), lod).rgb;
-  vec3 diffuse;
-  vec3 specular = specularLight * FssEss;
-  if ((frame.flags & kFlagMultiScatter) != 0u) {
-    float Ems = 1.0 - (fab.x + fab.y);
-    vec3 Favg = f0 + (1.0 - f0) / 21.0;
-    vec3 FmsEms = Ems * FssEss * Favg / (1.0 - Favg * Ems);
-    vec3 kD = diffuseColor * (1.0 - FssEss + FmsEms);
-    diffuse = (FmsEms + kD) * irradiance;
-  } else {
-    diffuse = diffuseColor * (1.0 - FssEss) * irradiance;
-  }
-  return (diffuse + specular) * frame.environment.x * surface.occlusion;
+  vec3 specularLight = textureLod(prefilteredMap, environmentDirection(reflect(-v, n)), lod).rgb;
+  vec3 dielectric = mix(irradiance * surface.baseColor, specularLight,
+                        iblSpecularWeight(vec3(0.04), NdotV, roughness, fab));
+  vec3 metal = specularLight * iblSpecularWeight(surface.baseColor, NdotV, roughness, fab);
+  return mix(dielectric, metal, surface.metallic) * frame.environment.x * surface.occlusion;
 }
 
 vec3 shadeSurface(Surface surface, vec3 v, uint firstLight, uint lightCount) {

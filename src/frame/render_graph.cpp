@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <utility>
 
 #include "core/check.h"
@@ -294,6 +296,16 @@ constexpr std::array<std::array<float, 4>, 6> kLabelColors{{
     {0.40f, 0.80f, 0.75f, 1.0f},
 }};
 
+// A copy of a pass name that lives as long as the program, for check.h's fatal-error report: a device loss
+// surfaces at the submission or a later wait, when the graph that named the pass may be gone. Pass names
+// are a small fixed vocabulary (one per kind of pass and mip), so the set stays small.
+const char* permanentPassName(const std::string& name) {
+  static std::mutex mutex;
+  static std::set<std::string> names;  // node-based: an element's c_str() never moves
+  std::lock_guard lock(mutex);
+  return names.insert(name).first->c_str();
+}
+
 }  // namespace
 
 AccessState accessState(Use use) {
@@ -507,6 +519,8 @@ void RenderGraph::execute(VkCommandBuffer commandBuffer, PassTimer* timer) const
   SALAMANDER_CHECK(compiled_, "render graph: execute() before compile() (or after a later declaration)");
   for (std::size_t pass = 0; pass < passes_.size(); ++pass) {
     const Pass& current = passes_[pass];
+    // A VK_CHECK failure (device lost) then names the last pass recorded.
+    detail::setCurrentPassName(permanentPassName(current.name));
     if (beginLabel_ != nullptr) {
       VkDebugUtilsLabelEXT label{};
       label.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT;

@@ -33,6 +33,13 @@ constexpr AllowedWarning kAllowedWarnings[] = {
     {"UNASSIGNED-BestPractices-ClearAttachment-ClearImage", "clears are load ops"},
     {"UNASSIGNED-BestPractices-vkCmdBeginRenderPass-attachment-clear", "clears are load ops"},
     {"BestPractices-vkEndCommandBuffer-VtxIndexOutOfBounds", "vertex pulling reads via buffer address"},
+    // Reliability (issue 7), found by tests/gpu/synchronization_validation_test.cpp (syncval reports no hazard):
+    {"UNASSIGNED-BestPractices-ImageBarrierAccessLayout",
+     "a heuristic, not a hazard, and wrong twice here: the Debian 12 layer (1.3.239) checks synchronization2 bits "
+     "against its sync1 table, so SHADER_SAMPLED_READ in SHADER_READ_ONLY/DEPTH_READ_ONLY is flagged "
+     "(KhronosGroup/Vulkan-ValidationLayers#5429); and the render graph's source masks name a resource's last write "
+     "until the next one (src/frame/render_graph.h), which a later transition repeats although a barrier already "
+     "made it available: redundant, not missing"},
 };
 
 // Driver messages (not the validation layer's) that are harmless, matched by text.
@@ -145,7 +152,6 @@ Status GpuContext::initialize(const ContextOptions& options) {
   };
   VkDebugUtilsMessengerCreateInfoEXT messengerInfo{
       .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
-      .pNext = enables.empty() ? nullptr : &validationFeatures,
       .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
       .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                      VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
@@ -158,9 +164,12 @@ Status GpuContext::initialize(const ContextOptions& options) {
       .pEngineName = "salamander",
       .apiVersion = VK_API_VERSION_1_3,
   };
+  // The messenger info in the instance's chain also reports instance creation and destruction; the
+  // validation features go in the same chain (never in the standalone messenger's, whose pNext must be null).
+  validationFeatures.pNext = &messengerInfo;
   VkInstanceCreateInfo instanceInfo{
       .sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
-      .pNext = &messengerInfo,
+      .pNext = enables.empty() ? static_cast<const void*>(&messengerInfo) : &validationFeatures,
       .pApplicationInfo = &application,
       .enabledLayerCount = static_cast<std::uint32_t>(layers.size()),
       .ppEnabledLayerNames = layers.data(),

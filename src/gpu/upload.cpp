@@ -19,8 +19,9 @@ Uploader::Uploader(GpuContext& context, VkDeviceSize ringBytes) : context_(conte
                                        .memory = MemoryUsage::Upload,
                                        .category = MemoryCategory::Staging,
                                        .name = "staging ring"});
-  SALAMANDER_CHECK(ring.ok(), "cannot allocate the staging ring");
-  ring_ = std::move(ring).value();
+  // Without a ring (GPU memory exhausted, an expected failure) every upload gets its own staging buffer in
+  // reserve(): the first one that does not fit either fails with the allocator's message, as a value.
+  if (ring.ok()) ring_ = std::move(ring).value();
   VkCommandPoolCreateInfo poolInfo{
       .sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
       .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT | VK_COMMAND_POOL_CREATE_TRANSIENT_BIT,
@@ -68,7 +69,7 @@ void Uploader::flush() {
 }
 
 Result<VkDeviceSize> Uploader::reserve(VkDeviceSize size, VkDeviceSize alignment, const Buffer** stagingBuffer) {
-  if (size > ring_.size()) {
+  if (size > ring_.size() || !ring_) {
     auto staging = Buffer::create(context_, {.size = size,
                                              .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                              .memory = MemoryUsage::Upload,
@@ -139,8 +140,9 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
     vkCmdPipelineBarrier2(commandBuffer, &dependency);
   };
 
+  // ALL_TRANSFER: the copy writes mip 0 and the blits below write the other mips.
   barrier(0, mips, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-          VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+          VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   VkBufferImageCopy copy{
       .bufferOffset = *offset,
       .imageSubresource = {.aspectMask = all.aspectMask, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = layers},

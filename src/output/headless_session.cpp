@@ -4,20 +4,27 @@
 
 namespace salamander::output {
 
+namespace {
+// Creating targets fails only when GPU memory is exhausted; the report says where the memory went.
+Error withMemoryReport(const gpu::GpuContext& context, const Error& error) {
+  return makeError("{}\nGPU memory when it failed:\n{}", error.message, context.allocator().report().format());
+}
+}  // namespace
+
 Result<std::unique_ptr<HeadlessSession>> HeadlessSession::create(gpu::GpuContext& context, const upload::GpuScene& scene,
                                                                  const passes::Environment& environment,
                                                                  const HeadlessOptions& options) {
   std::unique_ptr<HeadlessSession> session(new HeadlessSession(context));
   session->options_ = options;
   auto target = OffscreenTarget::create(context, options.extent, options.format);
-  if (!target) return target.error();
+  if (!target) return withMemoryReport(context, target.error());
   session->target_ = std::move(target).value();
   auto renderer = renderer::Renderer::create(context, scene, environment,
                                              {.extent = options.extent,
                                               .outputFormat = options.format,
                                               .framesInFlight = 2,
                                               .shadowResolution = options.shadowResolution});
-  if (!renderer) return renderer.error();
+  if (!renderer) return withMemoryReport(context, renderer.error());
   session->renderer_ = std::move(renderer).value();
   return session;
 }
@@ -52,10 +59,15 @@ ReadbackImage HeadlessSession::render(std::uint32_t frames,
 
 Status HeadlessSession::resize(VkExtent2D extent) {
   ring_.waitAll();
+  // Nothing is in flight: what earlier resizes replaced is released now, so that a storm of resizes with no
+  // frame in between does not pile up old targets.
+  context_.collectGarbage();
   auto target = OffscreenTarget::create(context_, extent, options_.format);
-  if (!target) return target.error();
+  if (!target) return withMemoryReport(context_, target.error());
+  // The renderer's targets first: when they do not fit, the session keeps its old size, consistent.
+  if (auto resized = renderer_->resize(extent); !resized) return withMemoryReport(context_, resized.error());
   target_ = std::move(target).value();
-  return renderer_->resize(extent);
+  return success();
 }
 
 }  // namespace salamander::output

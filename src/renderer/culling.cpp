@@ -9,8 +9,11 @@ Frustum frustumFrom(const glm::mat4& viewProjection, bool dropFarPlane) {
   frustum.planes[1] = m[3] - m[0];  // x <= w
   frustum.planes[2] = m[3] + m[1];  // y >= -w
   frustum.planes[3] = m[3] - m[1];  // y <= w
-  frustum.planes[4] = m[2];         // z >= 0
-  frustum.planes[5] = dropFarPlane ? glm::vec4(0, 0, 0, 1) : m[3] - m[2];  // z <= w
+  // Reverse Z (renderer/camera.h): depth 1 is the near plane and depth 0 the far plane, so z <= w culls
+  // what lies before the near plane and z >= 0 what lies beyond the far plane. The near plane is always
+  // kept; an infinite projection's z >= 0 holds everywhere anyway, dropping it only skips the test.
+  frustum.planes[4] = dropFarPlane ? glm::vec4(0, 0, 0, 1) : m[2];  // z >= 0: far
+  frustum.planes[5] = m[3] - m[2];                                  // z <= w: near
   return frustum;
 }
 

@@ -205,7 +205,8 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
   }
   u.cameraPosition = glm::vec4(camera.eye, 1.0f);
   u.sunDirection = glm::vec4(towardsSun, settings.sun.illuminanceLux);
-  // The shader scales the base texel size by 2^cascade; cascades grow roughly that fast (checked in tests).
+  // w: cascade 0's texel size, informational only; the shader derives each cascade's exact texel size from
+  // its matrix (lighting.glsl cascadeTexelWorldSize): cascades do not grow by a fixed 2x.
   u.sunColor = glm::vec4(1.0f, 1.0f, 1.0f, cascades.texelWorldSize[0]);
   u.viewport = glm::vec4(static_cast<float>(extent.width), static_cast<float>(extent.height),
                          1.0f / static_cast<float>(extent.width), 1.0f / static_cast<float>(extent.height));
@@ -273,7 +274,9 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   shadowPass_.addTo(graph, frameTargets_, passFrame_, (uniforms_.flags & shared::kFlagShadows) != 0);
   depthPrepass_.addTo(graph, frameTargets_, passFrame_);
   gbufferPass_.addTo(graph, frameTargets_, passFrame_);
-  lightingPass_.addTo(graph, frameTargets_, passFrame_);
+  lightingPass_.addTo(graph, frameTargets_, passFrame_,
+                      settings.lighting == LightingPath::Compute ? passes::LightingPass::Path::Compute
+                                                                 : passes::LightingPass::Path::Fragment);
   skyboxPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
   tonemapPass_.addTo(graph, frameTargets_, passFrame_);

@@ -33,6 +33,18 @@ bool finite(const glm::vec4& value) {
   return std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z) && std::isfinite(value.w);
 }
 
+// The UV set a material's normal texture uses: normalTexture.texCoord, or the KHR_texture_transform
+// override, as gltf_materials.cpp resolves it (sets other than 0 and 1 fall back to 0 there too).
+int normalTextureTexCoord(const tinygltf::Material& material) {
+  int texCoord = material.normalTexture.texCoord;
+  const auto transform = material.normalTexture.extensions.find("KHR_texture_transform");
+  if (transform != material.normalTexture.extensions.end() && transform->second.IsObject() &&
+      transform->second.Has("texCoord") && transform->second.Get("texCoord").IsNumber()) {
+    texCoord = static_cast<int>(transform->second.Get("texCoord").GetNumberAsDouble());
+  }
+  return texCoord == 1 ? 1 : 0;
+}
+
 // The vertex attributes the renderer uses, each either absent (empty) or with one value per vertex.
 struct PrimitiveStreams {
   AttributeStream position, normal, tangent, uv0, uv1, color;
@@ -97,6 +109,8 @@ class PrimitiveLoader {
     std::vector<Vertex> vertices = assembleVertices(streams);
     const bool normalMapped =
         material >= 0 && model_.materials[static_cast<std::size_t>(material)].normalTexture.index >= 0;
+    const int normalTexCoord =
+        normalMapped ? normalTextureTexCoord(model_.materials[static_cast<std::size_t>(material)]) : 0;
     bool hasTangent = streams.hasTangent;
     if (!streams.hasNormal) {
       // glTF: without normals the client computes flat normals and MUST ignore supplied tangents.
@@ -105,7 +119,9 @@ class PrimitiveLoader {
       for (Vertex& vertex : vertices) vertex.tangent = glm::vec4(0.0f);
       hasTangent = false;
     }
-    if (!hasTangent && normalMapped) generateTangents(vertices, indices);
+    // Tangents must follow the UV set the normal texture is sampled with; a set the primitive lacks reads
+    // as zeros (assembleVertices), which generateTangents treats as degenerate UVs.
+    if (!hasTangent && normalMapped) generateTangents(vertices, indices, normalTexCoord);
 
     constexpr std::size_t kLimit = std::numeric_limits<std::uint32_t>::max();
     if (vertices.size() > kLimit - scene.vertices.size() || indices.size() > kLimit - scene.indices.size()) {

@@ -2,6 +2,9 @@
 // worker threads, PNG/JPEG (and the rest stb_image knows) with stb_image, WebP with libwebp. An image that is
 // missing or does not decode becomes an 8x8 magenta/black checker with Image::isFallback set and one warning:
 // a broken texture must not stop a scene from loading.
+//
+// With the texture cache (texture_cache.h) a worker looks its image up before reading or decoding it and
+// stores what it decoded; fallback checkers are never cached, so a fixed file is picked up on the next load.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -14,6 +17,7 @@
 #include <stb_image.h>
 #include <webp/decode.h>
 
+#include "core/log.h"
 #include "scene/gltf_internal.h"
 
 namespace salamander::scene::gltf {
@@ -135,7 +139,8 @@ Image makeCheckerImage(std::string name) {
 }
 
 std::vector<EncodedImage> collectImages(tinygltf::Model& model, JsonPrepass& prepass,
-                                        const std::filesystem::path& baseDirectory) {
+                                        const std::filesystem::path& baseDirectory,
+                                        const std::filesystem::path& container) {
   std::vector<EncodedImage> images(model.images.size());
   for (std::size_t index = 0; index < model.images.size(); ++index) {
     tinygltf::Image& source = model.images[index];
@@ -146,9 +151,11 @@ std::vector<EncodedImage> collectImages(tinygltf::Model& model, JsonPrepass& pre
       encoded.source = "data URI";
       encoded.bytes = std::move(embedded->second.bytes);
       encoded.problem = embedded->second.problem;
+      encoded.cacheIdentity = fmt::format("{}#image {}", displayPath(container), index);
     } else if (source.bufferView >= 0) {
       encoded.source = fmt::format("bufferView {}", source.bufferView);
       encoded.bytes = std::move(source.image);
+      encoded.cacheIdentity = fmt::format("{}#image {}", displayPath(container), index);
     } else if (!source.uri.empty()) {
       const std::string relative = decodeUri(source.uri);
       encoded.file = baseDirectory / relative;
@@ -163,10 +170,22 @@ std::vector<EncodedImage> collectImages(tinygltf::Model& model, JsonPrepass& pre
   return images;
 }
 
+// How one image's cache lookup and store went, gathered per image so that workers share nothing.
+struct CacheOutcome {
+  bool hit = false;
+  bool written = false;
+  std::string corruptProblem;  // the entry was unreadable (and has been rewritten when `written`)
+  std::filesystem::path entry;  // set with corruptProblem, for the warning
+  std::string writeProblem;
+};
+
 struct ImageDecoder::State {
+  const TextureCache* cache = nullptr;
   std::vector<EncodedImage> encoded;
   std::vector<std::optional<Image>> decoded;
   std::vector<std::string> problems;
+  std::vector<CacheOutcome> cacheOutcomes;
+  TextureCacheStatistics cacheStatistics;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> cancelled{false};
   Clock::time_point start;
@@ -180,13 +199,42 @@ struct ImageDecoder::State {
       const std::size_t index = next.fetch_add(1);
       if (index >= encoded.size()) break;
       try {
-        decoded[index] = decode(encoded[index], problems[index]);
+        decoded[index] = decodeThroughCache(index);
       } catch (const std::exception& exception) {  // e.g. std::bad_alloc for a huge image
         decoded[index].reset();
         problems[index] = fmt::format("decoding failed ({})", exception.what());
       }
     }
     finished[worker] = Clock::now();
+  }
+
+  std::optional<Image> decodeThroughCache(std::size_t index) {
+    EncodedImage& image = encoded[index];
+    if (cache == nullptr || !image.problem.empty()) return decode(image, problems[index]);
+    std::optional<TextureCacheKey> key;
+    if (!image.cacheIdentity.empty()) {
+      key = textureCacheKeyForBytes(image.cacheIdentity, image.bytes);
+    } else if (!image.file.empty()) {
+      key = textureCacheKeyForFile(image.file);  // nothing for a missing file: decode() reports it
+    }
+    if (!key) return decode(image, problems[index]);
+    CacheOutcome& outcome = cacheOutcomes[index];
+    Image cached;
+    const TextureCacheLookup lookup = cache->read(*key, cached, &outcome.corruptProblem);
+    if (lookup == TextureCacheLookup::Hit) {
+      cached.name = image.name;
+      image.bytes = {};
+      outcome.hit = true;
+      return cached;
+    }
+    if (lookup == TextureCacheLookup::Corrupt) {
+      outcome.entry = cache->entryPath(key->identity);
+    } else {
+      outcome.corruptProblem.clear();
+    }
+    std::optional<Image> result = decode(image, problems[index]);
+    if (result && key->settled) outcome.written = cache->write(*key, *result, &outcome.writeProblem);
+    return result;
   }
 
   void join() {
@@ -196,12 +244,14 @@ struct ImageDecoder::State {
   }
 };
 
-ImageDecoder::ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount)
+ImageDecoder::ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache)
     : state_(std::make_unique<State>()) {
   State& state = *state_;
+  state.cache = cache;
   state.encoded = std::move(images);
   state.decoded.resize(state.encoded.size());
   state.problems.resize(state.encoded.size());
+  state.cacheOutcomes.resize(state.encoded.size());
   state.start = Clock::now();
   const std::size_t workerCount = std::min<std::size_t>(std::max(threadCount, 1u), state.encoded.size());
   state.finished.assign(workerCount, state.start);
@@ -228,6 +278,27 @@ double ImageDecoder::finish(std::vector<Image>& images, Warnings& warnings) {
   Clock::time_point end = state.start;
   for (const Clock::time_point& finished : state.finished) end = std::max(end, finished);
 
+  TextureCacheStatistics& statistics = state.cacheStatistics;
+  for (std::size_t index = 0; index < state.encoded.size(); ++index) {
+    const CacheOutcome& outcome = state.cacheOutcomes[index];
+    statistics.hits += outcome.hit ? 1 : 0;
+    statistics.written += outcome.written ? 1 : 0;
+    if (!outcome.corruptProblem.empty()) {
+      ++statistics.corrupt;
+      // Not a CpuScene warning: the scene is fine, only the cache was damaged (and is being repaired).
+      log::warn("texture cache entry {} for image {} '{}' is ignored ({}){}", outcome.entry.string(), index,
+                state.encoded[index].name, outcome.corruptProblem, outcome.written ? " and rewritten" : "");
+    }
+    if (!outcome.writeProblem.empty()) {
+      if (statistics.writeFailures == 0) statistics.firstWriteProblem = outcome.writeProblem;
+      ++statistics.writeFailures;
+    }
+  }
+  if (statistics.writeFailures > 0) {
+    log::warn("texture cache: {} of {} decoded images could not be stored ({}); loads stay uncached",
+              statistics.writeFailures, state.encoded.size(), statistics.firstWriteProblem);
+  }
+
   images.clear();
   images.reserve(state.encoded.size());
   for (std::size_t index = 0; index < state.encoded.size(); ++index) {
@@ -242,5 +313,7 @@ double ImageDecoder::finish(std::vector<Image>& images, Warnings& warnings) {
   }
   return std::chrono::duration<double, std::milli>(end - state.start).count();
 }
+
+const TextureCacheStatistics& ImageDecoder::cacheStatistics() const { return state_->cacheStatistics; }
 
 }  // namespace salamander::scene::gltf

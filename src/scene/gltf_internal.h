@@ -30,6 +30,7 @@
 
 #include "core/result.h"
 #include "scene/cpu_scene.h"
+#include "scene/texture_cache.h"
 
 // The same configuration in every translation unit that includes tiny_gltf.h (one definition rule).
 #ifdef TINYGLTF_ENABLE_DRACO
@@ -164,17 +165,33 @@ struct EncodedImage {
   std::filesystem::path file;  // read by the worker when not empty
   std::vector<std::uint8_t> bytes;
   std::string problem;  // known before decoding (bad data URI, bad bufferView): becomes the checker
+  // The texture cache identity of an embedded image ("<container>#image N"); empty for a file, whose
+  // cache key is its own path, size and modification time.
+  std::string cacheIdentity;
 };
 
-// Takes the encoded bytes out of `model` (moved, not copied).
+// Takes the encoded bytes out of `model` (moved, not copied). `container` is the loaded .gltf/.glb, named
+// in the cache identity of embedded images.
 std::vector<EncodedImage> collectImages(tinygltf::Model& model, JsonPrepass& prepass,
-                                        const std::filesystem::path& baseDirectory);
+                                        const std::filesystem::path& baseDirectory,
+                                        const std::filesystem::path& container);
+
+// What the texture cache did during one load.
+struct TextureCacheStatistics {
+  std::size_t hits = 0;
+  std::size_t written = 0;
+  std::size_t corrupt = 0;        // entries ignored (one warning each) and rewritten
+  std::size_t writeFailures = 0;  // one warning for all of them, naming the first problem
+  std::string firstWriteProblem;
+};
 
 // Decodes `images` on `threadCount` worker threads, started by the constructor, so the caller can convert
 // geometry meanwhile. The destructor cancels and joins (an early error return must not wait for decoding).
+// With a `cache` (which must outlive the decoder), each worker first looks its image up there and stores
+// what it decoded; the cache never changes the decoded pixels, only how fast they arrive.
 class ImageDecoder {
  public:
-  ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount);
+  ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache = nullptr);
   ~ImageDecoder();
   ImageDecoder(const ImageDecoder&) = delete;
   ImageDecoder& operator=(const ImageDecoder&) = delete;
@@ -182,6 +199,8 @@ class ImageDecoder {
   // Joins the workers. Undecodable images become checkers, each with one warning. Returns the decode time
   // (first worker start to last worker end) in milliseconds.
   double finish(std::vector<Image>& images, Warnings& warnings);
+  // Valid after finish().
+  [[nodiscard]] const TextureCacheStatistics& cacheStatistics() const;
 
  private:
   struct State;

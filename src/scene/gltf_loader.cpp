@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <thread>
 
 #include "core/log.h"
@@ -172,7 +173,14 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   // Images decode on worker threads while the rest is converted here.
   const unsigned threads = options.decodeThreads != 0 ? options.decodeThreads
                                                       : std::max(1u, std::thread::hardware_concurrency());
-  ImageDecoder decoder(collectImages(model, prepass, baseDirectory), threads);
+  std::optional<TextureCache> textureCache;
+  if (options.useTextureCache) {
+    std::filesystem::path directory =
+        options.textureCacheDirectory.empty() ? TextureCache::defaultDirectory() : options.textureCacheDirectory;
+    if (!directory.empty()) textureCache.emplace(std::move(directory));
+  }
+  ImageDecoder decoder(collectImages(model, prepass, baseDirectory, absolute.lexically_normal()), threads,
+                       textureCache ? &*textureCache : nullptr);
 
   const Clock::time_point processStart = Clock::now();
   if (auto status = loadMaterials(model, scene, warnings); !status.ok()) return withFile(status.error());
@@ -182,16 +190,18 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   }
   scene.timings.processMs = millisecondsSince(processStart);
   scene.timings.decodeMs = decoder.finish(scene.images, warnings);
+  const TextureCacheStatistics& cacheStatistics = decoder.cacheStatistics();
+  if (textureCache && cacheStatistics.written > 0) textureCache->trim(kTextureCacheDefaultLimitBytes);
 
   if (scene.triangleCount() == 0) warnings.add("the scene has no triangles to draw");
   std::string problem;
   if (!validateScene(scene, &problem)) return makeError("{}: the loaded scene is inconsistent: {}", file, problem);
 
-  log::info("{}: {} meshes, {} primitives, {} instances, {} triangles, {} images, {} lights "
-            "(parse {:.1f} ms, decode {:.1f} ms, process {:.1f} ms)",
+  log::info("{}: {} meshes, {} primitives, {} instances, {} triangles, {} images ({} from the texture cache), "
+            "{} lights (parse {:.1f} ms, decode {:.1f} ms, process {:.1f} ms)",
             file, scene.meshes.size(), scene.primitiveCount(), scene.instances.size(), scene.triangleCount(),
-            scene.images.size(), scene.lights.size(), scene.timings.parseMs, scene.timings.decodeMs,
-            scene.timings.processMs);
+            scene.images.size(), cacheStatistics.hits, scene.lights.size(), scene.timings.parseMs,
+            scene.timings.decodeMs, scene.timings.processMs);
   return scene;
 }
 

@@ -14,6 +14,10 @@ namespace salamander::scene {
 struct GltfLoadOptions {
   unsigned decodeThreads = 0;  // 0: std::thread::hardware_concurrency()
   int sceneIndex = -1;         // -1: the file's default scene (or scene 0)
+  // Decoded textures are looked up in and stored to the texture cache (scene/texture_cache.h), so that a
+  // second load of the same scene skips image decoding. The pixels are the same either way.
+  bool useTextureCache = true;
+  std::filesystem::path textureCacheDirectory;  // empty: TextureCache::defaultDirectory()
 };
 
 Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});

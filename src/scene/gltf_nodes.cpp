@@ -282,6 +282,11 @@ Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, 
     const int sourceCamera = model.nodes[static_cast<std::size_t>(index)].camera;
     if (sourceCamera >= 0) {
       Camera camera = cameraDefinitions[static_cast<std::size_t>(sourceCamera)];
+      // Cameras are picked by name (--camera); an unnamed one takes its node's name.
+      const tinygltf::Node& sourceNode = model.nodes[static_cast<std::size_t>(index)];
+      if (model.cameras[static_cast<std::size_t>(sourceCamera)].name.empty() && !sourceNode.name.empty()) {
+        camera.name = sourceNode.name;
+      }
       camera.world = world;
       node.camera = static_cast<int>(scene.cameras.size());
       scene.cameras.push_back(camera);

@@ -29,8 +29,13 @@ bool triangleInRange(std::span<const std::uint32_t> indices, std::size_t first, 
   return indices[first] < vertexCount && indices[first + 1] < vertexCount && indices[first + 2] < vertexCount;
 }
 
+// The UV set tangents are generated for (generateTangents' texCoord).
+glm::vec2 uvOf(const Vertex& vertex, int texCoord) {
+  return texCoord == 1 ? vertex.uv1 : glm::vec2{vertex.uv0x, vertex.uv0y};
+}
+
 // The attributes MikkTSpace uses to decide that two vertex indices are the same vertex: position, normal
-// and uv0, compared exactly (as bit patterns, with -0 folded into +0 so that == semantics are kept).
+// and the tangent UV set, compared exactly (as bit patterns, with -0 folded into +0 so that == semantics are kept).
 struct WeldKey {
   std::array<std::uint32_t, 8> bits{};
   bool operator==(const WeldKey&) const = default;
@@ -47,21 +52,22 @@ struct WeldKeyHash {
   }
 };
 
-WeldKey makeWeldKey(const Vertex& vertex) {
+WeldKey makeWeldKey(const Vertex& vertex, int texCoord) {
+  const glm::vec2 uv = uvOf(vertex, texCoord);
   const std::array<float, 8> values{vertex.position.x, vertex.position.y, vertex.position.z, vertex.normal.x,
-                                    vertex.normal.y,   vertex.normal.z,   vertex.uv0x,       vertex.uv0y};
+                                    vertex.normal.y,   vertex.normal.z,   uv.x,              uv.y};
   WeldKey key;
   for (std::size_t i = 0; i < values.size(); ++i) key.bits[i] = std::bit_cast<std::uint32_t>(values[i] + 0.0f);
   return key;
 }
 
-// For every vertex, the index of the first vertex with identical position, normal and uv0.
-std::vector<std::uint32_t> weldIdenticalVertices(std::span<const Vertex> vertices) {
+// For every vertex, the index of the first vertex with identical position, normal and UV.
+std::vector<std::uint32_t> weldIdenticalVertices(std::span<const Vertex> vertices, int texCoord) {
   std::vector<std::uint32_t> canonical(vertices.size());
   std::unordered_map<WeldKey, std::uint32_t, WeldKeyHash> firstIndex;
   firstIndex.reserve(vertices.size());
   for (std::uint32_t i = 0; i < vertices.size(); ++i) {
-    canonical[i] = firstIndex.try_emplace(makeWeldKey(vertices[i]), i).first->second;
+    canonical[i] = firstIndex.try_emplace(makeWeldKey(vertices[i], texCoord), i).first->second;
   }
   return canonical;
 }
@@ -109,8 +115,8 @@ std::vector<Vertex> unweldTriangles(std::span<const Vertex> vertices, std::vecto
 // therefore follow MikkTSpace as run on the upright texture (v' = 1 - v), which is what glTF exporters
 // and the Sample Viewer amount to: a quad with u to the right and v downwards gets w = +1, and mirroring
 // u gives w = -1. For a consistently wound mesh this equals sign(dot(cross(N, T), -dP/dv)).
-void generateTangents(std::span<Vertex> vertices, std::span<const std::uint32_t> indices) {
-  const std::vector<std::uint32_t> canonical = weldIdenticalVertices(vertices);
+void generateTangents(std::span<Vertex> vertices, std::span<const std::uint32_t> indices, int texCoord) {
+  const std::vector<std::uint32_t> canonical = weldIdenticalVertices(vertices, texCoord);
 
   // The normal each welded vertex uses: its own, or for a broken (zero/NaN) normal the sum of the
   // adjacent face normals, so that tangents stay perpendicular to something sensible.
@@ -142,8 +148,8 @@ void generateTangents(std::span<Vertex> vertices, std::span<const std::uint32_t>
     const Vertex& v2 = vertices[corners[2]];
     const glm::vec3 edge1 = v1.position - v0.position;
     const glm::vec3 edge2 = v2.position - v0.position;
-    const glm::vec2 st1{v1.uv0x - v0.uv0x, v1.uv0y - v0.uv0y};
-    const glm::vec2 st2{v2.uv0x - v0.uv0x, v2.uv0y - v0.uv0y};
+    const glm::vec2 st1 = uvOf(v1, texCoord) - uvOf(v0, texCoord);
+    const glm::vec2 st2 = uvOf(v2, texCoord) - uvOf(v0, texCoord);
     const float signedUvArea = st1.x * st2.y - st1.y * st2.x;  // in glTF's v-down UV space
     // Degenerate UVs: no derivative exists; the triangle contributes nothing and its vertices take
     // their tangent from neighbouring triangles (or the perpendicular fallback), as in MikkTSpace.

@@ -16,10 +16,11 @@ void computeFlatNormals(std::span<Vertex> vertices, std::span<const std::uint32_
 std::vector<Vertex> unweldTriangles(std::span<const Vertex> vertices, std::vector<std::uint32_t>& indices);
 
 // Generates per-vertex tangents (xyz + handedness in w) for an indexed triangle list with normals and
-// uv0, with results compatible with MikkTSpace (the glTF reference): per-triangle tangent frames
-// accumulated per vertex with angle weights, orthogonalised against the normal, handedness from the
+// texture coordinates, with results compatible with MikkTSpace (the glTF reference): per-triangle tangent
+// frames accumulated per vertex with angle weights, orthogonalised against the normal, handedness from the
 // bitangent's sign. Degenerate UVs fall back to an arbitrary tangent perpendicular to the normal.
-void generateTangents(std::span<Vertex> vertices, std::span<const std::uint32_t> indices);
+// `texCoord` selects the UV set the tangents follow (0: uv0, 1: uv1): the one the normal texture uses.
+void generateTangents(std::span<Vertex> vertices, std::span<const std::uint32_t> indices, int texCoord = 0);
 
 // Converts TRIANGLE_STRIP / TRIANGLE_FAN index sequences to a triangle list (glTF winding rules).
 std::vector<std::uint32_t> triangleStripToList(std::span<const std::uint32_t> strip);

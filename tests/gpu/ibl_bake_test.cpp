@@ -46,6 +46,10 @@ passes::EnvironmentSettings smallSettings() {
           .brdfSamples = 512};
 }
 
+Result<passes::Environment> bakeUniform(gpu::GpuContext& context) {
+  return passes::bakeEnvironment(context, scene::makeUniformEnvironment(glm::vec3(1.0f)), smallSettings());
+}
+
 // The C++ twin of ibl_common.glsl's cubeTexelDirection (Vulkan face order and (s, t) conventions).
 glm::vec3 cubeTexelDirection(std::uint32_t x, std::uint32_t y, std::uint32_t face, std::uint32_t size) {
   const float a = 2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(size) - 1.0f;
@@ -72,7 +76,7 @@ double maxRelativeError(const passes::ImageReadback& image, double expected) {
 }
 
 TEST_F(IblBakeTest, UniformEnvironmentStaysOneThroughEveryFilter) {
-  auto environment = passes::bakeEnvironment(context(), scene::makeUniformEnvironment(glm::vec3(1.0f)), smallSettings());
+  auto environment = bakeUniform(context());
   ASSERT_TRUE(environment.ok()) << environment.error().message;
   EXPECT_EQ(environment->prefilteredMips, 6u);
   EXPECT_GT(environment->timings.cubeMs, 0.0);
@@ -115,10 +119,12 @@ TEST_F(IblBakeTest, IrradianceOfSkyDomeMatchesClosedForm) {
     return (irradiance.at(face, half - 1, half - 1, 1) + irradiance.at(face, half, half - 1, 1) +
             irradiance.at(face, half - 1, half, 1) + irradiance.at(face, half, half, 1)) / 4.0;
   };
-  EXPECT_NEAR(centre(2), 2.0 / 3.0, 0.03 * 2.0 / 3.0) << "+Y";
-  EXPECT_NEAR(centre(3), 0.0, 0.01) << "-Y";
+  // Tolerances allow for the Sample Viewer's mip selection, which reads blurrier mips than the samples'
+  // solid angles call for: the horizon's kink leaks downwards (+Y -5%, sides +4%, -Y 0.013 measured).
+  EXPECT_NEAR(centre(2), 2.0 / 3.0, 0.08 * 2.0 / 3.0) << "+Y";
+  EXPECT_NEAR(centre(3), 0.0, 0.025) << "-Y";
   for (std::uint32_t face : {0u, 1u, 4u, 5u}) {
-    EXPECT_NEAR(centre(face), 2.0 / (3.0 * kPi), 0.05 * 2.0 / (3.0 * kPi)) << "face " << face;
+    EXPECT_NEAR(centre(face), 2.0 / (3.0 * kPi), 0.07 * 2.0 / (3.0 * kPi)) << "face " << face;
   }
 }
 
@@ -154,7 +160,7 @@ glm::dvec2 referenceBrdf(double NdotV, double roughness) {
 }
 
 TEST_F(IblBakeTest, BrdfLutMatchesReference) {
-  auto environment = passes::bakeEnvironment(context(), scene::makeUniformEnvironment(glm::vec3(1.0f)), smallSettings());
+  auto environment = bakeUniform(context());
   ASSERT_TRUE(environment.ok()) << environment.error().message;
   const passes::ImageReadback lut = readAll(context(), environment->brdfLut, 0);
   ASSERT_EQ(lut.width, 32u);
@@ -226,7 +232,7 @@ TEST_F(IblBakeTest, CubeOrientationFollowsEquirectConvention) {
 }
 
 TEST_F(IblBakeTest, WriteEnvironmentWritesEveryFile) {
-  auto environment = passes::bakeEnvironment(context(), scene::makeUniformEnvironment(glm::vec3(1.0f)), smallSettings());
+  auto environment = bakeUniform(context());
   ASSERT_TRUE(environment.ok()) << environment.error().message;
   const std::filesystem::path directory = test::outputDirectory() / "ibl_bake";
   std::filesystem::remove_all(directory);
@@ -272,19 +278,27 @@ TEST_F(IblBakeTest, WriteEnvironmentWritesEveryFile) {
   stbi_image_free(pixels);
 }
 
-TEST_F(IblBakeTest, RejectsInvalidSettings) {
-  passes::EnvironmentSettings settings = smallSettings();
-  settings.prefilteredMips = 7;  // a 32-texel cube has 6 mips
-  auto environment = passes::bakeEnvironment(context(), scene::makeUniformEnvironment(glm::vec3(1.0f)), settings);
-  EXPECT_FALSE(environment.ok());
+TEST_F(IblBakeTest, RejectsInvalidInputAndClampsMips) {
   EXPECT_FALSE(passes::bakeEnvironment(context(), scene::HdrImage{}, smallSettings()).ok());
+  passes::EnvironmentSettings settings = smallSettings();
+  settings.specularSamples = 0;
+  EXPECT_FALSE(passes::bakeEnvironment(context(), scene::makeUniformEnvironment(glm::vec3(1.0f)), settings).ok());
+  // A 4-texel prefiltered cube has 3 mips, whatever was asked for.
+  settings = smallSettings();
+  settings.prefilteredSize = 4;
+  auto environment = passes::bakeEnvironment(context(), scene::makeUniformEnvironment(glm::vec3(1.0f)), settings);
+  ASSERT_TRUE(environment.ok()) << environment.error().message;
+  EXPECT_EQ(environment->prefilteredMips, 3u);
+  EXPECT_EQ(environment->prefilteredCube.mipLevels(), 3u);
+  EXPECT_LT(maxRelativeError(readAll(context(), environment->prefilteredCube, 2), 1.0), 0.02);
 }
 
 // Manual benchmark (--gtest_also_run_disabled_tests): the default settings on a 2048x1024 procedural sky,
 // written to test-output/ibl_default.
 TEST_F(IblBakeTest, DISABLED_DefaultSettingsTiming) {
+  const scene::HdrImage sky = scene::makeProceduralSky(glm::normalize(glm::vec3(0.3f, 0.5f, 0.4f)), 2048, 1024);
   const auto start = std::chrono::steady_clock::now();
-  auto environment = passes::bakeEnvironment(context(), scene::makeProceduralSky(glm::normalize(glm::vec3(0.3f, 0.5f, 0.4f)), 2048, 1024));
+  auto environment = passes::bakeEnvironment(context(), sky);
   ASSERT_TRUE(environment.ok()) << environment.error().message;
   const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   const passes::EnvironmentTimings& timings = environment->timings;

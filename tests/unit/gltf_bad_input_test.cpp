@@ -46,6 +46,12 @@ void writeBytes(const fs::path& path, const std::vector<std::uint8_t>& bytes) {
   writeBytes(path, bytes.data(), bytes.size());
 }
 
+// A string literal's bytes, embedded NULs included, without the terminator.
+template <std::size_t N>
+std::string literalBytes(const char (&text)[N]) {
+  return std::string(text, N - 1);
+}
+
 template <typename T>
 void put(std::vector<std::uint8_t>& bytes, std::size_t offset, T value) {
   if (bytes.size() < offset + sizeof(T)) bytes.resize(offset + sizeof(T));
@@ -155,7 +161,7 @@ TEST(GltfBadInput, MalformedJson) {
 
 TEST(GltfBadInput, NotGltfAtAll) {
   const fs::path path = scratchDirectory() / "picture.gltf";
-  writeBytes(path, std::string("\x89PNG\r\n\x1a\n not json at all", 24));
+  writeBytes(path, literalBytes("\x89PNG\r\n\x1a\n not json at all"));
   EXPECT_CONTAINS(expectError(path), "picture.gltf");
 }
 
@@ -366,7 +372,7 @@ TEST(GltfBadInput, MissingTextureImageFallsBack) {
 
 TEST(GltfBadInput, GarbageImagesFallBack) {
   const fs::path directory = scratchDirectory();
-  writeBytes(directory / "garbage.png", std::string("\x89PNG\r\n\x1a\n this is not really a PNG", 35));
+  writeBytes(directory / "garbage.png", literalBytes("\x89PNG\r\n\x1a\n this is not really a PNG"));
   expectSingleFallback(expectLoads(texturedTriangle({{"uri", "garbage.png"}}).write(directory)), "garbage.png");
 
   writeBytes(directory / "empty.png", std::string{});
@@ -518,6 +524,7 @@ TEST(GltfNodes, TransformsLightsCamerasAndMirroring) {
   file.document["nodes"][1]["translation"] = {1, 2, 3};
   file.document["nodes"][1]["rotation"] = {0, half, 0, half};
   file.document["nodes"][1]["camera"] = 0;
+  file.document["nodes"][1]["name"] = "eye";
   file.document["cameras"] = Json::parse(R"([{"type": "perspective", "perspective": {"yfov": 0.5, "znear": 0.1}}])");
   // Node 0 (the mesh): mirrored, with a child sharing the same mesh.
   file.document["nodes"][0]["scale"] = {-1, 1, 1};
@@ -534,6 +541,7 @@ TEST(GltfNodes, TransformsLightsCamerasAndMirroring) {
   EXPECT_NEAR(glm::distance(light.direction, glm::vec3(-1, 0, 0)), 0.0f, 1e-5f);
   ASSERT_EQ(scene.cameras.size(), 1u);
   EXPECT_FLOAT_EQ(scene.cameras[0].yfov, 0.5f);
+  EXPECT_EQ(scene.cameras[0].name, "eye");  // the camera has no name of its own
   EXPECT_NEAR(scene.cameras[0].world[3].x, 1.0f, 1e-6f);
   EXPECT_EQ(scene.nodes[1].light, 0);
   EXPECT_EQ(scene.nodes[1].camera, 0);

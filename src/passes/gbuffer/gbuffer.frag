@@ -18,23 +18,37 @@ layout(location = 1) out vec4 outNormal;
 layout(location = 2) out vec2 outParameters;
 layout(location = 3) out vec3 outEmissive;
 
-// Screen-space derivative tangent frame for primitives without tangents (the glTF loader generates them
-// whenever a normal map is present, so this is only a safety net).
-mat3 derivativeFrame(vec3 normal, vec2 uv) {
-  vec3 dpdx = dFdx(inWorldPosition);
-  vec3 dpdy = dFdy(inWorldPosition);
-  vec2 dudx = dFdx(uv);
-  vec2 dudy = dFdy(uv);
-  vec3 tangent = dpdx * dudy.y - dpdy * dudx.y;
-  tangent = normalize(tangent - normal * dot(normal, tangent) + 1e-6);
-  vec3 bitangent = cross(normal, tangent);
-  return mat3(tangent, bitangent, normal);
+// The tangent frame from screen-space derivatives, for primitives without tangents (the glTF loader
+// generates them whenever a normal map is present, so this is a safety net). Solves dp = T du + V dv for
+// T = dp/du and V = dp/dv (scaled by the sign of the uv Jacobian's determinant instead of divided by it:
+// only directions matter). glTF's bitangent points towards decreasing v (the image's up), so the
+// handedness is the sign that turns cross(n, T) into -V; it comes out -1 for mirrored uvs, as MikkTSpace's
+// would. Degenerate uvs (no derivative) get an arbitrary frame around the normal. The derivatives are
+// taken by the caller in uniform control flow.
+mat3 derivativeFrame(vec3 normal, vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) {
+  float orientation = sign(duvdx.x * duvdy.y - duvdx.y * duvdy.x);
+  vec3 alongU = (dpdx * duvdy.y - dpdy * duvdx.y) * orientation;
+  vec3 alongV = (dpdy * duvdx.x - dpdx * duvdy.x) * orientation;
+  vec3 tangent = alongU - normal * dot(normal, alongU);
+  if (dot(tangent, tangent) < 1e-24) {
+    tangent = cross(abs(normal.y) < 0.999 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0), normal);
+  }
+  tangent = normalize(tangent);
+  float handedness = dot(cross(normal, tangent), alongV) > 0.0 ? -1.0 : 1.0;
+  return mat3(tangent, cross(normal, tangent) * handedness, normal);
 }
 
 void main() {
   MaterialData material = materials[draw.materialIndex];
   vec2 uv0 = inUv.xy;
   vec2 uv1 = inUv.zw;
+  // Derivatives for the tangent-less normal-map frame, in uniform control flow (before any discard) and of
+  // the interpolants only: helper invocations may not load the material (lavapipe returns zeros there),
+  // so the texture transform is applied to the derivatives afterwards instead.
+  vec3 dpdx = dFdx(inWorldPosition);
+  vec3 dpdy = dFdy(inWorldPosition);
+  vec4 duv0 = vec4(dFdx(uv0), dFdy(uv0));
+  vec4 duv1 = vec4(dFdx(uv1), dFdy(uv1));
   vec4 baseColor = materialBaseColor(material, uv0, uv1, inColor);
   applyAlphaMask(material, baseColor.a);
 
@@ -49,7 +63,10 @@ void main() {
       float handedness = inTangent.w < 0.0 ? -1.0 : 1.0;
       tbn = mat3(tangent, cross(normal, tangent) * handedness, normal);
     } else {
-      tbn = derivativeFrame(normal, normalUv);
+      TextureTransform transform = material.transforms[2];
+      mat2 linear = mat2(transform.row0.x, transform.row1.x, transform.row0.y, transform.row1.y);
+      vec4 duv = transform.row0.w > 0.5 ? duv1 : duv0;
+      tbn = derivativeFrame(normal, dpdx, dpdy, linear * duv.xy, linear * duv.zw);
     }
     // Double-sided back faces flip the whole frame (as the Khronos Sample Viewer does).
     if (!gl_FrontFacing) tbn = -tbn;

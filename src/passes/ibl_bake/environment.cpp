@@ -1,6 +1,6 @@
 // bakeEnvironment: four stages, each one render graph recorded into one immediate submission so that the
 // CPU wall time around it (recording + GPU work + wait) is the stage's time:
-//   1. cube:       panorama upload (with mips), equirect -> environment cube mip 0, blits down the mip chain;
+//   1. cube:       panorama upload and mip chain, equirect -> environment cube mip 0, blits down its mips;
 //   2. irradiance: cosine-lobe convolution of the environment cube;
 //   3. prefilter:  GGX convolution per roughness mip (mip 0, roughness 0, is a resampled environment);
 //   4. BRDF LUT:   split-sum scale/bias table.
@@ -28,14 +28,16 @@ namespace salamander::passes {
 namespace {
 
 using frame::Use;
-using namespace ibl;
+using ibl::BakeKernels;
+using ibl::FilterSource;
 
 constexpr VkFormat kCubeFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 constexpr VkFormat kLutFormat = VK_FORMAT_R16G16_SFLOAT;
-// Filtered importance sampling reads one mip above the one whose texel solid angle matches a sample's
-// (the bias of 1 of GPU Gems 3, ch. 20): at a few hundred samples this removes the aliasing of bright
-// small sources at a small cost in sharpness.
-constexpr float kSourceLodBias = -1.83f;
+// Added to the PDF-derived source mip of filtered importance sampling. 0 is the Sample Viewer's value
+// (ibl_sampler.js lodBias = 0.0) with its formula 0.5 log2(6 size^2 / (N pdf)), which is already
+// 0.5 log2(4 pi) = 1.83 mips blurrier than the exact solid-angle match. Measured on a sky dome
+// L = max(w.y, 0) (closed form 2/3 at n = +Y): bias 0 gives -5%, +1 (GPU Gems 3's bias) -18%, -1.83 <1%.
+constexpr float kSourceLodBias = 0.0f;
 constexpr float kHalfMax = 65504.0f;
 
 using Clock = std::chrono::steady_clock;
@@ -74,11 +76,7 @@ Status validate(const gpu::GpuContext& context, const scene::HdrImage& panorama,
   if (settings.specularSamples == 0 || settings.irradianceSamples == 0 || settings.brdfSamples == 0) {
     return makeError("environment bake: sample counts must be positive");
   }
-  const std::uint32_t maxMips = gpu::mipCountFor({settings.prefilteredSize, settings.prefilteredSize});
-  if (settings.prefilteredMips == 0 || settings.prefilteredMips > maxMips) {
-    return makeError("environment bake: prefilteredMips {} must be in [1, {}] for a {}-texel cube",
-                     settings.prefilteredMips, maxMips, settings.prefilteredSize);
-  }
+  if (settings.prefilteredMips == 0) return makeError("environment bake: prefilteredMips must be positive");
   constexpr VkFormatFeatureFlags kCubeFeatures =
       VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
       VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT;
@@ -123,7 +121,8 @@ Result<gpu::Image> uploadPanorama(gpu::GpuContext& context, const scene::HdrImag
   std::vector<std::uint16_t> halves;
   std::span<const std::uint8_t> bytes;
   if (fullFloat) {
-    bytes = std::span(reinterpret_cast<const std::uint8_t*>(panorama.rgba.data()), panorama.rgba.size() * sizeof(float));
+    bytes = std::span(reinterpret_cast<const std::uint8_t*>(panorama.rgba.data()),
+                      panorama.rgba.size() * sizeof(float));
   } else {
     halves.reserve(panorama.rgba.size());
     for (float value : panorama.rgba) halves.push_back(glm::packHalf1x16(std::clamp(value, -kHalfMax, kHalfMax)));
@@ -160,29 +159,44 @@ Status bakeCube(gpu::GpuContext& context, BakeKernels& kernels, const scene::Hdr
       .faceSize = size,
       .sourceLod = std::max(0.0f, std::log2(static_cast<float>(panorama.width) / (4.0f * static_cast<float>(size))))};
 
-  frame::RenderGraph graph = makeGraph(context);
-  const std::vector<frame::ImageHandle> panoramaMips = importMips(graph, *texture, environmentReadState());
-  addMipChain(graph, *texture, panoramaMips);
-  const std::vector<frame::ImageHandle> cubeMips = importMips(graph, cube, {});
+  frame::RenderGraph graph = ibl::makeGraph(context);
+  const std::vector<frame::ImageHandle> panoramaMips = ibl::importMips(graph, *texture, environmentReadState());
+  ibl::addMipChain(graph, *texture, panoramaMips);
+  const std::vector<frame::ImageHandle> cubeMips = ibl::importMips(graph, cube, {});
   std::vector<frame::ImageUse> equirectUses{{cubeMips[0], Use::StorageWriteCompute}};
   for (frame::ImageHandle mip : panoramaMips) equirectUses.push_back({mip, Use::SampledCompute});
   graph.addPass("ibl equirect to cube", std::move(equirectUses), {}, [&](VkCommandBuffer commandBuffer) {
-    dispatchKernel(commandBuffer, kernels.equirect.get(), kernels.equirectLayout.get(), set, parameters, size, 6);
+    ibl::dispatchKernel(commandBuffer, kernels.equirect.get(), kernels.equirectLayout.get(), set, parameters, size,
+                        6);
   });
-  addMipChain(graph, cube, cubeMips);
-  for (frame::ImageHandle mip : cubeMips) finishSampled(graph, mip);
-  runGraph(context, graph, "ibl environment cube");
+  ibl::addMipChain(graph, cube, cubeMips);
+  for (frame::ImageHandle mip : cubeMips) ibl::finishSampled(graph, mip);
+  ibl::runGraph(context, graph, "ibl environment cube");
   return success();
 }
 
 }  // namespace
+
+EnvironmentSettings sampleViewerEnvironmentSettings() {
+  EnvironmentSettings settings;
+  settings.irradianceSize = 256;
+  settings.brdfLutSize = 1024;
+  return settings;
+}
 
 Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrImage& panorama,
                                     const EnvironmentSettings& settings) {
   SALAMANDER_TRY(validate(context, panorama, settings));
   const auto bakeStart = Clock::now();
   Environment environment;
-  environment.prefilteredMips = settings.prefilteredMips;
+  // A small prefiltered cube cannot hold every requested roughness mip: the roughness steps then widen
+  // (mip m is still roughness m / (mips - 1)), and Environment::prefilteredMips tells the lighting.
+  environment.prefilteredMips =
+      std::min(settings.prefilteredMips, gpu::mipCountFor({settings.prefilteredSize, settings.prefilteredSize}));
+  if (environment.prefilteredMips != settings.prefilteredMips) {
+    log::warn("IBL bake: a {}-texel prefiltered cube has {} mips, not the {} requested", settings.prefilteredSize,
+              environment.prefilteredMips, settings.prefilteredMips);
+  }
   {
     auto cube = createImage(context, kCubeFormat, settings.cubeSize,
                             gpu::mipCountFor({settings.cubeSize, settings.cubeSize}), true,
@@ -192,8 +206,8 @@ Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrIm
     auto irradiance = createImage(context, kCubeFormat, settings.irradianceSize, 1, true, 0, "ibl irradiance cube");
     if (!irradiance) return irradiance.error();
     environment.irradianceCube = std::move(*irradiance);
-    auto prefiltered = createImage(context, kCubeFormat, settings.prefilteredSize, settings.prefilteredMips, true, 0,
-                                   "ibl prefiltered cube");
+    auto prefiltered = createImage(context, kCubeFormat, settings.prefilteredSize, environment.prefilteredMips, true,
+                                   0, "ibl prefiltered cube");
     if (!prefiltered) return prefiltered.error();
     environment.prefilteredCube = std::move(*prefiltered);
     auto lut = createImage(context, kLutFormat, settings.brdfLutSize, 1, false, 0, "ibl brdf lut");
@@ -208,31 +222,31 @@ Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrIm
                 .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, .maxLod = 0.0f, .name = "ibl lut sampler"});
 
   // Sets: equirect, irradiance, one per prefiltered mip.
-  auto kernels = createBakeKernels(context, 2 + settings.prefilteredMips);
+  auto kernels = ibl::createBakeKernels(context, 2 + environment.prefilteredMips);
   if (!kernels) return kernels.error();
 
   auto start = Clock::now();
   SALAMANDER_TRY(bakeCube(context, *kernels, panorama, environment.environmentCube));
   environment.timings.cubeMs = millisecondsSince(start);
 
-  const FilterSource source{.cube = environment.environmentCube, .sampler = environment.cubeSampler.get(),
-                                 .lodBias = kSourceLodBias};
+  const FilterSource source{
+      .cube = environment.environmentCube, .sampler = environment.cubeSampler.get(), .lodBias = kSourceLodBias};
   start = Clock::now();
-  bakeIrradiance(context, *kernels, source, environment.irradianceCube, settings.irradianceSamples);
+  ibl::bakeIrradiance(context, *kernels, source, environment.irradianceCube, settings.irradianceSamples);
   environment.timings.irradianceMs = millisecondsSince(start);
 
   start = Clock::now();
-  bakePrefiltered(context, *kernels, source, environment.prefilteredCube, settings.specularSamples);
+  ibl::bakePrefiltered(context, *kernels, source, environment.prefilteredCube, settings.specularSamples);
   environment.timings.prefilterMs = millisecondsSince(start);
 
   start = Clock::now();
-  bakeBrdfLut(context, *kernels, environment.brdfLut, settings.brdfSamples);
+  ibl::bakeBrdfLut(context, *kernels, environment.brdfLut, settings.brdfSamples);
   environment.timings.brdfLutMs = millisecondsSince(start);
 
   log::info("IBL bake {:.0f} ms (cube {} {:.0f} ms, irradiance {} {:.0f} ms, prefiltered {}x{} mips {:.0f} ms, "
             "BRDF LUT {} {:.0f} ms)",
             millisecondsSince(bakeStart), settings.cubeSize, environment.timings.cubeMs, settings.irradianceSize,
-            environment.timings.irradianceMs, settings.prefilteredSize, settings.prefilteredMips,
+            environment.timings.irradianceMs, settings.prefilteredSize, environment.prefilteredMips,
             environment.timings.prefilterMs, settings.brdfLutSize, environment.timings.brdfLutMs);
   return environment;
 }

@@ -15,16 +15,25 @@
 
 namespace salamander::passes {
 
+// Defaults follow the Khronos glTF Sample Viewer's filtering (ibl_sampler.js, see docs/FIDELITY.md): a
+// 256-texel cube; GGX prefiltered with 1024 samples into 5 mips of 256..16 texels, mip m holding roughness
+// m / 4, looked up at lod = roughness * (mips - 1) (the viewer also writes a sixth mip at roughness 1.25 that
+// its lookup never reads); Lambertian irradiance from 2048 samples; the split-sum LUT from 512 samples.
+// Irradiance and LUT are stored smaller than the viewer's (256 and 1024 texels): both are smooth enough that
+// bilinear filtering of the smaller tables changes renders by far less than one 8-bit step.
 struct EnvironmentSettings {
   std::uint32_t cubeSize = 256;          // environment cube face size (mip 0)
   std::uint32_t irradianceSize = 32;
-  std::uint32_t prefilteredSize = 128;   // mip 0 face size of the specular cube
-  std::uint32_t prefilteredMips = 6;     // Sample Viewer: 6 (roughness = mip / 5... see docs/FIDELITY.md)
+  std::uint32_t prefilteredSize = 256;   // mip 0 face size of the specular cube
+  std::uint32_t prefilteredMips = 5;     // mip m holds roughness m / (prefilteredMips - 1)
   std::uint32_t specularSamples = 1024;  // GGX importance samples per texel
   std::uint32_t irradianceSamples = 2048;
   std::uint32_t brdfLutSize = 128;
   std::uint32_t brdfSamples = 512;
 };
+
+// Exactly the Sample Viewer's sizes, irradiance and LUT included (slow on a CPU rasterizer: about 10^9 samples).
+EnvironmentSettings sampleViewerEnvironmentSettings();
 
 struct EnvironmentTimings {
   double cubeMs = 0.0;

@@ -103,7 +103,8 @@ Status writePng16(const std::filesystem::path& path, std::uint32_t width, std::u
   Bytes header;
   appendBigEndian32(header, width);
   appendBigEndian32(header, height);
-  header.insert(header.end(), {16, kColorTypes[channels], 0, 0, 0});  // depth, colour type, deflate, filter, no interlace
+  // Bit depth, colour type, compression (deflate), filter method, no interlace.
+  header.insert(header.end(), {16, kColorTypes[channels], 0, 0, 0});
 
   Bytes file{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
   appendChunk(file, "IHDR", header);

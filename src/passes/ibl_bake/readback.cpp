@@ -58,7 +58,8 @@ Result<ImageReadback> readImage(gpu::GpuContext& context, const gpu::Image& imag
                        .height = std::max(1u, image.extent().height >> mip),
                        .layers = layerCount,
                        .channels = format.channels};
-  const std::size_t sampleCount = static_cast<std::size_t>(result.width) * result.height * layerCount * format.channels;
+  const std::size_t sampleCount =
+      static_cast<std::size_t>(result.width) * result.height * layerCount * format.channels;
   const VkDeviceSize bytes = sampleCount * (format.halfFloat ? 2 : 4);
   auto buffer = gpu::Buffer::create(context, {.size = bytes,
                                               .usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -78,7 +79,8 @@ Result<ImageReadback> readImage(gpu::GpuContext& context, const gpu::Image& imag
   const frame::BufferHandle destination =
       graph.importBuffer({.name = "readback", .buffer = buffer->handle(), .size = bytes, .initial = {}});
   const VkBuffer bufferHandle = buffer->handle();
-  graph.addPass("ibl readback", {{source, frame::Use::TransferSource}}, {{destination, frame::Use::TransferDestination}},
+  graph.addPass("ibl readback", {{source, frame::Use::TransferSource}},
+                {{destination, frame::Use::TransferDestination}},
                 [&](VkCommandBuffer commandBuffer) {
                   VkBufferImageCopy region{
                       .bufferOffset = 0,

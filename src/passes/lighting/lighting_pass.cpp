@@ -36,6 +36,9 @@ Result<LightingPass> LightingPass::create(gpu::GpuContext& context, const Shared
                                                         .colorFormats = {VK_FORMAT_R16G16B16A16_SFLOAT}});
   if (!pipeline) return pipeline.error();
   pass.pipeline_ = std::move(pipeline).value();
+  auto compute = ComputeLighting::create(context, layouts);
+  if (!compute) return compute.error();
+  pass.compute_ = std::move(compute).value();
   return pass;
 }
 
@@ -55,9 +58,15 @@ void LightingPass::bindTargets(const FrameTargets& targets) {
   } else {
     gbufferTable_.update(gbufferSet_, writes);
   }
+  compute_.bindTargets(targets, sampler);
 }
 
-void LightingPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame) const {
+void LightingPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame,
+                         Path path) const {
+  if (path == Path::Compute) {
+    compute_.addTo(graph, targets, frame);
+    return;
+  }
   graph.addPass("lighting",
                 {{targets.albedo.handle, frame::Use::SampledFragment},
                  {targets.normal.handle, frame::Use::SampledFragment},

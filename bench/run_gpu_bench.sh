@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# Runs the benchmark configurations docs/PERF.md records, on the GPU machine, in one go:
+#   bench/run_gpu_bench.sh OUT_DIR [SET]
+# Expects .gpu/ as bench/pack_gpu_bench.sh prepares it (binary, shaders, libraries, assets) and that
+# .gpu/env.sh has been sourced. Every configuration writes OUT_DIR/results/<name>.json (report) and
+# <name>.benchmark.json (Google Benchmark format) and its stdout to <name>.txt; results are packed
+# into OUT_DIR/results.tgz (the device returns at most 8 files) and a summary table is printed last.
+# SET picks a group: main (default), quick, profile.
+set -uo pipefail
+out=${1:?usage: run_gpu_bench.sh OUT_DIR [SET]}
+set_name=${2:-main}
+bin=.gpu/bin/salamander
+sponza=.gpu/assets/Sponza/glTF-Draco-decoded/Sponza-bench.gltf
+helmet=.gpu/assets/DamagedHelmet/glTF/DamagedHelmet.gltf
+mkdir -p "$out/results"
+nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm,temperature.gpu,power.draw --format=csv \
+  > "$out/results/nvidia-smi.txt" 2>&1 || true
+
+run() {  # run NAME ARGS...
+  local name=$1; shift
+  local start=$(date +%s%N)
+  "$bin" bench "$@" --stats "$out/results/$name.json" > "$out/results/$name.txt" 2>&1
+  local rc=$?
+  printf '%-44s rc=%d %6d ms\n' "$name" "$rc" $(( ($(date +%s%N) - start) / 1000000 ))
+}
+
+sponza_run() {  # sponza_run NAME SIZE LIGHTS PATH [FRAMES]
+  run "$1" "$sponza" --camera BenchCamera --size "$2" --lights "$3" --lighting "$4" --frames "${5:-200}" \
+    --warmup "${6:-10}"
+}
+
+case "$set_name" in
+  quick)
+    sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 100
+    sponza_run sponza-4k-1024-fragment 3840x2160 1024 fragment 8 2
+    ;;
+  main)
+    for size in 3840x2160 1920x1080; do
+      tag=$([ "$size" = 3840x2160 ] && echo 4k || echo 1080p)
+      for lights in 1 64 1024 4096; do
+        sponza_run "sponza-$tag-$lights-compute" "$size" "$lights" compute
+      done
+      sponza_run "sponza-$tag-64-fragment" "$size" 64 fragment 30 3
+      sponza_run "sponza-$tag-1024-fragment" "$size" 1024 fragment 8 2
+    done
+    # What the sun's shadows cost: half-resolution cascades, and none.
+    run sponza-4k-1024-compute-shadow1024 "$sponza" --camera BenchCamera --size 3840x2160 --lights 1024 \
+      --shadow-resolution 1024 --frames 100
+    run sponza-4k-1024-compute-noshadows "$sponza" --camera BenchCamera --size 3840x2160 --lights 1024 \
+      --no-shadows --frames 100
+    run default-4k-1024-compute --size 3840x2160 --lights 1024 --lighting compute --frames 200
+    run default-4k-1024-fragment --size 3840x2160 --lights 1024 --lighting fragment --frames 8 --warmup 2
+    for grid in 4 16 32; do
+      run "stress-helmet-$grid-1080p-64-compute" "stress:$helmet:$grid" --size 1920x1080 --lights 64 --frames 100
+    done
+    ;;
+  profile)
+    sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 200
+    sponza_run sponza-4k-1024-fragment 3840x2160 1024 fragment 8 2
+    sponza_run sponza-4k-4096-compute 3840x2160 4096 compute 200
+    ;;
+esac
+
+tar -C "$out" -czf "$out/results.tgz" results && rm -rf "$out/results"
+# Summary: median GPU ms of the lighting pass and of the whole frame per configuration.
+python3 - "$out/results.tgz" <<'PY'
+import json, pathlib, sys, tarfile
+archive = tarfile.open(sys.argv[1])
+for member in sorted(archive.getmembers(), key=lambda m: m.name):
+    if not member.name.endswith(".json") or member.name.endswith(".benchmark.json"): continue
+    path = pathlib.Path(member.name)
+    try: data = json.loads(archive.extractfile(member).read())
+    except Exception as error: print(f"{path.name}: {error}"); continue
+    passes = {p["name"]: p for p in data["gpuPassesMs"]}
+    lighting = passes.get("lighting", {}).get("median", float("nan"))
+    print(f"{path.stem:<40} {data['device'][:22]:<22} frame med {data['gpuFrameMs']['median']:8.3f} "
+          f"p95 {data['gpuFrameMs']['p95']:8.3f}  lighting {lighting:8.3f}  cpu {data['cpuFrameMs']['median']:7.3f}  "
+          + " ".join(f"{n}={p['median']:.3f}" for n, p in passes.items() if n not in ("lighting",)))
+PY

@@ -1,0 +1,360 @@
+// Texture cache entries on disk (see texture_cache.h for the contract). POSIX I/O: fstat on the open
+// descriptor gives the size of the very file being read even while another process renames a new entry
+// into place, and futimens refreshes an entry's time on a hit for least-recently-used trimming.
+#include "scene/texture_cache.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace salamander::scene {
+namespace {
+
+// Entry layout, little-endian as the machine that wrote it (a cache is never shared across machines):
+//   magic[8] version:u32 identityLength:u32 sourceSize:u64 sourceStamp:u64 width:u32 height:u32
+//   pixelChecksum:u64 headerChecksum:u64 | identity bytes | width*height*4 pixel bytes
+// headerChecksum covers everything before it plus the identity. magic and version stay at these offsets in
+// every future version, so an entry of another version is recognised as such (stale, not corrupt).
+constexpr char kMagic[8] = {'S', 'A', 'L', 'T', 'E', 'X', 'C', '\x1a'};
+constexpr std::size_t kHeaderBytes = 56;
+constexpr std::size_t kHeaderChecksumOffset = 48;
+constexpr std::uint32_t kMaximumIdentityBytes = 1u << 16;
+// An entry larger than this (a 16k x 16k image) is not something this program wrote.
+constexpr std::uint64_t kMaximumPixelBytes = 1ull << 30;
+constexpr const char* kEntryExtension = ".tex";
+constexpr const char* kTemporaryMarker = ".tmp-";
+
+struct Header {
+  std::uint32_t version = 0;
+  std::uint32_t identityLength = 0;
+  std::uint64_t sourceSize = 0;
+  std::uint64_t sourceStamp = 0;
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::uint64_t pixelChecksum = 0;
+  std::uint64_t headerChecksum = 0;
+};
+
+template <typename T>
+void put(std::uint8_t* bytes, std::size_t offset, T value) {
+  std::memcpy(bytes + offset, &value, sizeof(T));
+}
+
+template <typename T>
+T get(const std::uint8_t* bytes, std::size_t offset) {
+  T value{};
+  std::memcpy(&value, bytes + offset, sizeof(T));
+  return value;
+}
+
+void encodeHeader(const Header& header, std::uint8_t* bytes) {
+  std::memcpy(bytes, kMagic, sizeof(kMagic));
+  put(bytes, 8, header.version);
+  put(bytes, 12, header.identityLength);
+  put(bytes, 16, header.sourceSize);
+  put(bytes, 24, header.sourceStamp);
+  put(bytes, 32, header.width);
+  put(bytes, 36, header.height);
+  put(bytes, 40, header.pixelChecksum);
+  put(bytes, kHeaderChecksumOffset, header.headerChecksum);
+}
+
+Header decodeHeader(const std::uint8_t* bytes) {
+  return {.version = get<std::uint32_t>(bytes, 8),
+          .identityLength = get<std::uint32_t>(bytes, 12),
+          .sourceSize = get<std::uint64_t>(bytes, 16),
+          .sourceStamp = get<std::uint64_t>(bytes, 24),
+          .width = get<std::uint32_t>(bytes, 32),
+          .height = get<std::uint32_t>(bytes, 36),
+          .pixelChecksum = get<std::uint64_t>(bytes, 40),
+          .headerChecksum = get<std::uint64_t>(bytes, kHeaderChecksumOffset)};
+}
+
+std::uint64_t headerChecksumOf(const std::uint8_t* headerBytes, std::string_view identity) {
+  std::vector<std::uint8_t> covered(headerBytes, headerBytes + kHeaderChecksumOffset);
+  covered.insert(covered.end(), identity.begin(), identity.end());
+  return textureCacheChecksum(covered);
+}
+
+// Closes the descriptor on every return path.
+class FileDescriptor {
+ public:
+  explicit FileDescriptor(int descriptor) : descriptor_(descriptor) {}
+  ~FileDescriptor() {
+    if (descriptor_ >= 0) ::close(descriptor_);
+  }
+  FileDescriptor(const FileDescriptor&) = delete;
+  FileDescriptor& operator=(const FileDescriptor&) = delete;
+  [[nodiscard]] int get() const { return descriptor_; }
+  // Closes now and reports whether the close succeeded (a failed close can mean lost writes).
+  bool close() {
+    const int descriptor = descriptor_;
+    descriptor_ = -1;
+    return descriptor < 0 || ::close(descriptor) == 0;
+  }
+
+ private:
+  int descriptor_;
+};
+
+// Reads exactly `size` bytes; false on an error or a short file.
+bool readExactly(int descriptor, std::uint8_t* destination, std::size_t size) {
+  while (size > 0) {
+    const ssize_t count = ::read(descriptor, destination, size);
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) return false;
+    destination += count;
+    size -= static_cast<std::size_t>(count);
+  }
+  return true;
+}
+
+bool writeExactly(int descriptor, const std::uint8_t* source, std::size_t size) {
+  while (size > 0) {
+    const ssize_t count = ::write(descriptor, source, size);
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) return false;
+    source += count;
+    size -= static_cast<std::size_t>(count);
+  }
+  return true;
+}
+
+std::string systemMessage(int error) { return std::generic_category().message(error); }
+
+}  // namespace
+
+std::uint64_t textureCacheChecksum(std::span<const std::uint8_t> bytes) {
+  constexpr std::uint64_t kPrime1 = 0x9E3779B185EBCA87ull;
+  constexpr std::uint64_t kPrime2 = 0xC2B2AE3D27D4EB4Full;
+  std::uint64_t lanes[4] = {kPrime1, kPrime2, ~kPrime1, ~kPrime2};
+  const std::uint8_t* data = bytes.data();
+  const std::size_t size = bytes.size();
+  std::size_t offset = 0;
+  // Four independent lanes keep several multiplies in flight: the loop runs at memory speed.
+  for (; offset + 32 <= size; offset += 32) {
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const std::uint64_t word = get<std::uint64_t>(data, offset + lane * 8);
+      lanes[lane] = std::rotl(lanes[lane] + word * kPrime2, 31) * kPrime1;
+    }
+  }
+  for (; offset < size; ++offset) {
+    lanes[0] = std::rotl(lanes[0] ^ (data[offset] * kPrime1), 11) * kPrime2;
+  }
+  std::uint64_t hash = static_cast<std::uint64_t>(size) * kPrime1;
+  for (const std::uint64_t lane : lanes) hash = std::rotl(hash ^ (lane * kPrime2), 27) * kPrime1 + kPrime2;
+  hash ^= hash >> 33;
+  hash *= kPrime2;
+  hash ^= hash >> 29;
+  hash *= kPrime1;
+  hash ^= hash >> 32;
+  return hash;
+}
+
+std::optional<TextureCacheKey> textureCacheKeyForFile(const std::filesystem::path& path) {
+  std::error_code code;
+  std::filesystem::path absolute = std::filesystem::absolute(path, code);
+  if (code) return std::nullopt;
+  absolute = absolute.lexically_normal();
+  struct stat status {};
+  if (::stat(absolute.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) return std::nullopt;
+  const std::uint64_t stamp = static_cast<std::uint64_t>(status.st_mtim.tv_sec) * 1'000'000'000ull +
+                              static_cast<std::uint64_t>(status.st_mtim.tv_nsec);
+  struct timespec now {};
+  ::clock_gettime(CLOCK_REALTIME, &now);  // the clock file times come from
+  const std::uint64_t nowNanoseconds =
+      static_cast<std::uint64_t>(now.tv_sec) * 1'000'000'000ull + static_cast<std::uint64_t>(now.tv_nsec);
+  return TextureCacheKey{.identity = absolute.string(),
+                         .sourceSize = static_cast<std::uint64_t>(status.st_size),
+                         .sourceStamp = stamp,
+                         .settled = stamp + kTextureCacheSettleNanoseconds <= nowNanoseconds};
+}
+
+TextureCacheKey textureCacheKeyForBytes(std::string identity, std::span<const std::uint8_t> encoded) {
+  return {.identity = std::move(identity), .sourceSize = encoded.size(), .sourceStamp = textureCacheChecksum(encoded)};
+}
+
+std::filesystem::path TextureCache::defaultDirectory() {
+  auto variable = [](const char* name) -> std::string {
+    const char* value = std::getenv(name);
+    return value == nullptr ? std::string() : std::string(value);
+  };
+  if (const std::string override = variable("SALAMANDER_CACHE_DIR"); !override.empty()) {
+    return std::filesystem::path(override) / "textures";
+  }
+  // XDG Base Directory: a relative XDG_CACHE_HOME is invalid and must be ignored.
+  if (const std::string xdg = variable("XDG_CACHE_HOME"); !xdg.empty() && std::filesystem::path(xdg).is_absolute()) {
+    return std::filesystem::path(xdg) / "salamander" / "textures";
+  }
+  if (const std::string home = variable("HOME"); !home.empty()) {
+    return std::filesystem::path(home) / ".cache" / "salamander" / "textures";
+  }
+  return {};
+}
+
+std::filesystem::path TextureCache::entryPath(const std::string& identity) const {
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(identity.data());
+  return directory_ / fmt::format("{:016x}{}", textureCacheChecksum({bytes, identity.size()}), kEntryExtension);
+}
+
+TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, std::string* problem) const {
+  auto corrupt = [problem](std::string why) {
+    if (problem != nullptr) *problem = std::move(why);
+    return TextureCacheLookup::Corrupt;
+  };
+  const std::filesystem::path path = entryPath(key.identity);
+  FileDescriptor file(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+  if (file.get() < 0) {
+    if (errno == ENOENT) return TextureCacheLookup::Miss;
+    return corrupt(fmt::format("cannot be opened ({})", systemMessage(errno)));
+  }
+  struct stat status {};
+  if (::fstat(file.get(), &status) != 0) return corrupt(fmt::format("cannot be examined ({})", systemMessage(errno)));
+  const std::uint64_t fileBytes = static_cast<std::uint64_t>(status.st_size);
+
+  std::uint8_t headerBytes[kHeaderBytes];
+  if (fileBytes < kHeaderBytes || !readExactly(file.get(), headerBytes, kHeaderBytes)) {
+    return corrupt(fmt::format("shorter than its {}-byte header ({} bytes)", kHeaderBytes, fileBytes));
+  }
+  if (std::memcmp(headerBytes, kMagic, sizeof(kMagic)) != 0) return corrupt("not a texture cache entry");
+  const Header header = decodeHeader(headerBytes);
+  if (header.version != kTextureCacheFormatVersion) return TextureCacheLookup::Stale;
+  if (header.identityLength > kMaximumIdentityBytes || kHeaderBytes + header.identityLength > fileBytes) {
+    return corrupt("truncated inside its header");
+  }
+  std::string identity(header.identityLength, '\0');
+  if (!readExactly(file.get(), reinterpret_cast<std::uint8_t*>(identity.data()), identity.size())) {
+    return corrupt("truncated inside its header");
+  }
+  if (headerChecksumOf(headerBytes, identity) != header.headerChecksum) return corrupt("header checksum mismatch");
+  // A sound entry for something else: another version of the source, or (rarely) a file-name collision.
+  if (identity != key.identity || header.sourceSize != key.sourceSize || header.sourceStamp != key.sourceStamp) {
+    return TextureCacheLookup::Stale;
+  }
+  const std::uint64_t pixelBytes = std::uint64_t{header.width} * header.height * 4;
+  if (header.width == 0 || header.height == 0 || pixelBytes > kMaximumPixelBytes) {
+    return corrupt(fmt::format("implausible size {}x{}", header.width, header.height));
+  }
+  const std::uint64_t expectedBytes = kHeaderBytes + header.identityLength + pixelBytes;
+  if (fileBytes != expectedBytes) {
+    return corrupt(fmt::format("{} bytes where a {}x{} entry has {}", fileBytes, header.width, header.height,
+                               expectedBytes));
+  }
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(pixelBytes));
+  if (!readExactly(file.get(), pixels.data(), pixels.size())) return corrupt("truncated while reading");
+  if (textureCacheChecksum(pixels) != header.pixelChecksum) return corrupt("pixel checksum mismatch");
+
+  // Refresh the entry's time so that trim() evicts the least recently *used* entries. Failure is harmless.
+  (void)::futimens(file.get(), nullptr);
+  image.width = header.width;
+  image.height = header.height;
+  image.rgba8 = std::move(pixels);
+  image.isFallback = false;
+  return TextureCacheLookup::Hit;
+}
+
+bool TextureCache::write(const TextureCacheKey& key, const Image& image, std::string* problem) const {
+  auto fail = [problem](std::string why) {
+    if (problem != nullptr) *problem = std::move(why);
+    return false;
+  };
+  const std::uint64_t pixelBytes = std::uint64_t{image.width} * image.height * 4;
+  if (image.width == 0 || image.height == 0 || image.rgba8.size() != pixelBytes || pixelBytes > kMaximumPixelBytes ||
+      key.identity.size() > kMaximumIdentityBytes) {
+    return fail("not a cacheable image");
+  }
+  std::error_code code;
+  std::filesystem::create_directories(directory_, code);
+  if (code) return fail(fmt::format("cannot create {} ({})", directory_.string(), code.message()));
+
+  Header header{.version = kTextureCacheFormatVersion,
+                .identityLength = static_cast<std::uint32_t>(key.identity.size()),
+                .sourceSize = key.sourceSize,
+                .sourceStamp = key.sourceStamp,
+                .width = image.width,
+                .height = image.height,
+                .pixelChecksum = textureCacheChecksum(image.rgba8)};
+  std::vector<std::uint8_t> head(kHeaderBytes);
+  encodeHeader(header, head.data());
+  header.headerChecksum = headerChecksumOf(head.data(), key.identity);
+  encodeHeader(header, head.data());
+  head.insert(head.end(), key.identity.begin(), key.identity.end());
+
+  // A name no other writer (thread or process) uses; the rename makes the entry appear whole.
+  static std::atomic<std::uint64_t> counter{0};
+  const std::filesystem::path path = entryPath(key.identity);
+  const std::filesystem::path temporary =
+      fmt::format("{}{}{}-{}", path.string(), kTemporaryMarker, ::getpid(), counter.fetch_add(1));
+  FileDescriptor file(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
+  if (file.get() < 0) return fail(fmt::format("cannot create {} ({})", temporary.string(), systemMessage(errno)));
+  const bool written = writeExactly(file.get(), head.data(), head.size()) &&
+                       writeExactly(file.get(), image.rgba8.data(), image.rgba8.size());
+  const int writeError = errno;
+  if (!file.close() || !written) {
+    ::unlink(temporary.c_str());
+    return fail(fmt::format("cannot write {} ({})", temporary.string(), systemMessage(writeError)));
+  }
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const int renameError = errno;
+    ::unlink(temporary.c_str());
+    return fail(fmt::format("cannot rename into {} ({})", path.string(), systemMessage(renameError)));
+  }
+  return true;
+}
+
+std::uint64_t TextureCache::trim(std::uint64_t limitBytes) const {
+  struct Entry {
+    std::filesystem::path path;
+    std::uint64_t bytes;
+    std::filesystem::file_time_type time;
+  };
+  std::vector<Entry> entries;
+  std::uint64_t total = 0;
+  std::uint64_t freed = 0;
+  std::error_code code;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  for (std::filesystem::directory_iterator iterator(directory_, code), end; !code && iterator != end;
+       iterator.increment(code)) {
+    std::error_code entryCode;
+    if (!iterator->is_regular_file(entryCode)) continue;
+    const std::string name = iterator->path().filename().string();
+    const std::uint64_t bytes = iterator->file_size(entryCode);
+    const auto time = iterator->last_write_time(entryCode);
+    if (entryCode) continue;
+    if (name.find(kTemporaryMarker) != std::string::npos) {
+      // A writer still running renames within milliseconds; older temporaries belong to crashed writers.
+      if (now - time > std::chrono::minutes(1) && std::filesystem::remove(iterator->path(), entryCode)) freed += bytes;
+      continue;
+    }
+    if (!name.ends_with(kEntryExtension)) continue;
+    entries.push_back({iterator->path(), bytes, time});
+    total += bytes;
+  }
+  if (total <= limitBytes) return freed;
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
+  for (const Entry& entry : entries) {
+    if (total <= limitBytes) break;
+    std::error_code removeCode;
+    if (std::filesystem::remove(entry.path, removeCode)) {
+      total -= entry.bytes;
+      freed += entry.bytes;
+    }
+  }
+  return freed;
+}
+
+}  // namespace salamander::scene

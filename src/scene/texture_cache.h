@@ -1,0 +1,98 @@
+// Texture cache: decoded RGBA8 images stored on disk so that loading the same scene again skips image
+// decoding (the dominant cost of loading a large scene: Sponza's 68 full-size JPG/PNG textures).
+//
+// What is cached: mip 0 only, exactly as the decoder produced it. Mip chains are generated on the GPU by
+// blits at upload (src/gpu/upload.cpp), so there is nothing CPU-side to cache beyond mip 0.
+//
+// Where: one file per image in <cache directory>/textures/, the directory being $SALAMANDER_CACHE_DIR when
+// set, else $XDG_CACHE_HOME/salamander, else ~/.cache/salamander. An entry's file name is a hash of the
+// image's identity (its absolute source path; "<container path>#image N" for images embedded in a .glb,
+// .bin or data URI), so a changed source overwrites its old entry instead of leaving an orphan.
+//
+// Validity: the header repeats the identity and records the format version, the source's size and stamp
+// (a file's modification time; for embedded images a hash of the encoded bytes) and checksums of header and
+// pixels. An entry whose key differs is stale (the source changed): it is re-decoded and rewritten. An
+// entry that is short, truncated, of another format or whose checksum fails is corrupt: it is ignored with
+// one warning and rewritten. Reading a cache entry never crashes and never fails a load.
+//
+// Concurrency: entries are written to a temporary file and renamed into place, so several processes (or
+// the decoder's worker threads) may share a cache directory; a reader sees a whole old or new entry.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "scene/cpu_scene.h"
+
+namespace salamander::scene {
+
+// Bumped whenever the entry layout or the decoded content of a given source can change (decoder
+// settings, channel order): entries of another version are ignored and rewritten.
+inline constexpr std::uint32_t kTextureCacheFormatVersion = 1;
+
+// Past this total size, loadGltf deletes the least recently used entries (see TextureCache::trim).
+inline constexpr std::uint64_t kTextureCacheDefaultLimitBytes = 4ull << 30;
+
+// A source file modified less than this long ago is not stored (see TextureCacheKey::settled).
+inline constexpr std::uint64_t kTextureCacheSettleNanoseconds = 2'000'000'000;
+
+struct TextureCacheKey {
+  std::string identity;           // absolute source path, or "<container path>#image N"
+  std::uint64_t sourceSize = 0;   // bytes of the encoded source
+  std::uint64_t sourceStamp = 0;  // modification time (ns) of a file; hash of the encoded bytes otherwise
+  // False for a file modified within the last kTextureCacheSettleNanoseconds. File times are coarse
+  // (a few ms on Linux, 2 s on FAT), so a file rewritten with the same size right after it was read could
+  // keep its size and time; entries are therefore written only for sources that have settled (the same
+  // "racy timestamp" reasoning git applies to its index). Reading is always safe: an entry was written
+  // after its source settled, so any later change to the source gives it a newer time.
+  bool settled = true;
+};
+
+// The key of an image file; nothing when the file cannot be examined (the decoder then reports why).
+std::optional<TextureCacheKey> textureCacheKeyForFile(const std::filesystem::path& path);
+// The key of an encoded image held in memory (embedded in the glTF container).
+TextureCacheKey textureCacheKeyForBytes(std::string identity, std::span<const std::uint8_t> encoded);
+
+// A 64-bit checksum (not cryptographic) fast enough to run over every cached pixel: four independent
+// multiply-rotate lanes over 8-byte words.
+std::uint64_t textureCacheChecksum(std::span<const std::uint8_t> bytes);
+
+enum class TextureCacheLookup {
+  Hit,      // `image` filled with the cached pixels
+  Miss,     // no entry
+  Stale,    // an entry for another version of the source (or of the format): to be rewritten
+  Corrupt,  // an unreadable entry: ignored (the caller warns) and to be rewritten
+};
+
+class TextureCache {
+ public:
+  explicit TextureCache(std::filesystem::path directory) : directory_(std::move(directory)) {}
+
+  // <base>/textures from the environment (see the top of this file); empty when no base can be found.
+  static std::filesystem::path defaultDirectory();
+
+  [[nodiscard]] const std::filesystem::path& directory() const { return directory_; }
+  [[nodiscard]] std::filesystem::path entryPath(const std::string& identity) const;
+
+  // Looks `key` up. On Hit, `image` gets width, height and pixels (its name is left alone). On Corrupt,
+  // `problem` (if given) says what was wrong. Safe on any file content.
+  TextureCacheLookup read(const TextureCacheKey& key, Image& image, std::string* problem = nullptr) const;
+
+  // Stores `image` (RGBA8, non-empty) under `key`, replacing any entry. Returns false with `problem` set
+  // when the directory or file cannot be written; the cache is an optimisation, so callers go on.
+  // Callers skip keys that have not settled (TextureCacheKey::settled); write() itself does not check.
+  bool write(const TextureCacheKey& key, const Image& image, std::string* problem = nullptr) const;
+
+  // Deletes the least recently used entries (by modification time: read() refreshes it on every hit)
+  // until the entries total at most `limitBytes`. Also removes temporary files left by a crashed writer
+  // once they are older than a minute. Returns the number of bytes freed.
+  std::uint64_t trim(std::uint64_t limitBytes) const;
+
+ private:
+  std::filesystem::path directory_;
+};
+
+}  // namespace salamander::scene

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Writes the committed seed corpus of the fuzz targets (tests/fuzz/corpus/{gltf,image,hdr}).
+
+The seeds are small valid files that reach deep into each loader: libFuzzer mutates from them. They are
+generated here (not copied from anywhere) so that they are reproducible: run this script and commit the
+result. scripts/fuzz.sh adds the small real files of ../shared/assets on top when that folder is present.
+"""
+import base64
+import json
+import os
+import struct
+import zlib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def write(kind, name, data):
+    directory = os.path.join(HERE, "corpus", kind)
+    os.makedirs(directory, exist_ok=True)
+    with open(os.path.join(directory, name), "wb") as stream:
+        stream.write(data if isinstance(data, bytes) else data.encode())
+
+
+# --- PNG: chunks with real CRCs, so that mutations start from files stb_image accepts.
+def png_chunk(kind, payload):
+    return struct.pack(">I", len(payload)) + kind + payload + struct.pack(">I", zlib.crc32(kind + payload))
+
+
+def png(width, height, colour_type, rows, bit_depth=8, palette=None):
+    header = struct.pack(">IIBBBBB", width, height, bit_depth, colour_type, 0, 0, 0)
+    raw = b"".join(b"\x00" + row for row in rows)  # filter type 0 (none) on every row
+    data = b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", header)
+    if palette is not None:
+        data += png_chunk(b"PLTE", palette)
+    return data + png_chunk(b"IDAT", zlib.compress(raw)) + png_chunk(b"IEND", b"")
+
+
+rgba_rows = [bytes([255, 0, 0, 255, 0, 255, 0, 128]), bytes([0, 0, 255, 255, 255, 255, 255, 0])]
+write("image", "rgba_2x2.png", png(2, 2, 6, rgba_rows))
+write("image", "gray_3x1.png", png(3, 1, 0, [bytes([0, 128, 255])]))
+write("image", "palette_2x1.png", png(2, 1, 3, [bytes([0, 1])], palette=bytes([255, 0, 0, 0, 0, 255])))
+write("image", "rgb16_1x1.png", png(1, 1, 2, [bytes([1, 2, 3, 4, 5, 6])], bit_depth=16))
+
+# --- glTF: one triangle, as .gltf with a data URI and as .glb; a textured variant; one with lights/cameras.
+positions = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+uvs = struct.pack("<6f", 0, 0, 1, 0, 0, 1)
+indices = struct.pack("<4H", 0, 1, 2, 0)
+binary = positions + uvs + indices
+
+
+def triangle(buffer_uri=None):
+    document = {
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "indices": 2}]}],
+        "buffers": [{"byteLength": len(binary)}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 36},
+            {"buffer": 0, "byteOffset": 36, "byteLength": 24},
+            {"buffer": 0, "byteOffset": 60, "byteLength": 6},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+            {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC2"},
+            {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"},
+        ],
+    }
+    if buffer_uri is not None:
+        document["buffers"][0]["uri"] = buffer_uri
+    return document
+
+
+def data_uri(mime, data):
+    return "data:%s;base64,%s" % (mime, base64.b64encode(data).decode())
+
+
+def glb(document, chunk):
+    text = json.dumps(document, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    chunk += b"\x00" * (-len(chunk) % 4)
+    total = 12 + 8 + len(text) + 8 + len(chunk)
+    return (b"glTF" + struct.pack("<II", 2, total) + struct.pack("<I", len(text)) + b"JSON" + text +
+            struct.pack("<I", len(chunk)) + b"BIN\x00" + chunk)
+
+
+write("gltf", "triangle.gltf", json.dumps(triangle(data_uri("application/octet-stream", binary)), indent=1))
+write("gltf", "triangle.glb", glb(triangle(), binary))
+
+textured = triangle(data_uri("application/octet-stream", binary))
+textured["meshes"][0]["primitives"][0]["material"] = 0
+textured["materials"] = [{
+    "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0.5},
+    "normalTexture": {"index": 0, "scale": 0.5},
+    "alphaMode": "MASK", "doubleSided": True,
+}]
+textured["samplers"] = [{"magFilter": 9728, "minFilter": 9987, "wrapS": 33071}]
+textured["textures"] = [{"source": 0, "sampler": 0}]
+textured["images"] = [{"uri": data_uri("image/png", png(2, 2, 6, rgba_rows))}]
+write("gltf", "textured.gltf", json.dumps(textured, indent=1))
+
+# The same texture through a bufferView of the .glb's BIN chunk.
+texture_bytes = png(2, 2, 6, rgba_rows)
+binary_textured = triangle()
+binary_textured["meshes"][0]["primitives"][0]["material"] = 0
+binary_textured["materials"] = [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]
+binary_textured["textures"] = [{"source": 0}]
+binary_textured["bufferViews"].append({"buffer": 0, "byteOffset": 68, "byteLength": len(texture_bytes)})
+binary_textured["images"] = [{"bufferView": 3, "mimeType": "image/png"}]
+binary_textured["buffers"][0]["byteLength"] = 68 + len(texture_bytes)
+write("gltf", "textured.glb", glb(binary_textured, binary + texture_bytes))
+
+scene = triangle(data_uri("application/octet-stream", binary))
+scene["extensionsUsed"] = ["KHR_lights_punctual", "KHR_texture_transform"]
+scene["extensions"] = {"KHR_lights_punctual": {"lights": [
+    {"type": "directional", "intensity": 3, "color": [1, 0.9, 0.8]},
+    {"type": "spot", "intensity": 20, "range": 5, "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.6}},
+]}}
+scene["cameras"] = [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 100}}]
+scene["nodes"] = [
+    {"mesh": 0, "children": [1, 2], "scale": [-1, 1, 1]},
+    {"translation": [0, 2, 3], "rotation": [0, 0.7071068, 0, 0.7071068], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+    {"matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 5, 1], "camera": 0,
+     "extensions": {"KHR_lights_punctual": {"light": 1}}},
+]
+# A sparse accessor replacing vertex 2's position.
+scene["accessors"][0]["sparse"] = {"count": 1, "indices": {"bufferView": 2, "componentType": 5123},
+                                   "values": {"bufferView": 0}}
+write("gltf", "lights_cameras_sparse.gltf", json.dumps(scene, indent=1))
+
+
+# --- Radiance .hdr: flat (width < 8) and new-style run-length scanlines.
+def rle_scanline(pixels):
+    """New-style RLE of one scanline: each of the 4 channels as runs (> 128) and dumps (<= 128)."""
+    width = len(pixels)
+    out = bytes([2, 2, width >> 8, width & 255])
+    for channel in range(4):
+        values = [pixel[channel] for pixel in pixels]
+        position = 0
+        while position < width:
+            run = 1
+            while position + run < width and run < 127 and values[position + run] == values[position]:
+                run += 1
+            if run >= 3:
+                out += bytes([128 + run, values[position]])
+                position += run
+            else:
+                start = position
+                while position < width and position - start < 128 and not (
+                        position + 2 < width and values[position] == values[position + 1] == values[position + 2]):
+                    position += 1
+                out += bytes([position - start]) + bytes(values[start:position])
+    return out
+
+
+header = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\nEXPOSURE=1.0\n\n"
+write("hdr", "flat_2x1.hdr", header + b"-Y 1 +X 2\n" + bytes([128, 0, 0, 129, 0, 64, 0, 129]))
+row = [(128, 64, 32, 130)] * 6 + [(10 * x, 255 - x, x, 120 + x) for x in range(10)]
+write("hdr", "rle_16x2.hdr", header + b"-Y 2 +X 16\n" + rle_scanline(row) + rle_scanline(list(reversed(row))))
+write("hdr", "bottom_up_8x1.hdr", b"#?RGBE\r\n\r\n+Y 1 -X 8\r\n" + rle_scanline([(1, 2, 3, 128)] * 8))

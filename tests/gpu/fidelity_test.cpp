@@ -1,0 +1,233 @@
+// Image fidelity against the Khronos glTF Sample Viewer (issue 8): every model of
+// ../shared/reference/sample-viewer rendered on lavapipe at the reference's size, camera and clip planes,
+// with the reference's conditions (venice_sunset_1k.hdr at rotation 90, IBL only, exposure 1, gamma 2.2,
+// sharp background, the Sample Viewer's IBL filtering), compared in linear light over the model's pixels.
+// Pass bar: PSNR >= 30 dB for every model, with tone mapping none and with Khronos PBR Neutral.
+//
+// One context and one IBL bake serve the whole suite (the bake is most of its time on lavapipe).
+// Results: a table on stdout and test-output/fidelity/ (strips and table.md); with
+// SALAMANDER_FIDELITY_DOCS=DIR also DIR/<model>.png strips and DIR/table.md (tools/fidelity/update-docs.sh).
+// Skips with a message when ../shared is absent.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "fidelity/fidelity_render.h"
+#include "fidelity/fidelity_report.h"
+#include "fidelity/image_metrics.h"
+#include "fidelity/reference_set.h"
+#include "scene/hdr_image.h"
+#include "support/test_paths.h"
+
+namespace salamander::test {
+namespace {
+
+using fidelity::ModelResult;
+using fidelity::ReferenceKind;
+using fidelity::ReferenceView;
+
+constexpr float kDifferenceGain = 8.0f;  // the strips' difference panel: |linear difference| x 8
+
+std::filesystem::path referenceFolder() {
+  const std::filesystem::path shared = sharedDirectory();
+  return shared.empty() ? std::filesystem::path{} : shared / "reference" / "sample-viewer";
+}
+
+// Shared by every test of the suite: created on first use, destroyed in TearDownTestSuite.
+struct SuiteState {
+  std::unique_ptr<gpu::GpuContext> context;
+  std::unique_ptr<passes::Environment> environment;
+  std::string error;  // why the context or the bake failed
+  double bakeSeconds = 0.0;
+  std::map<std::string, ModelResult> results;
+};
+
+SuiteState& state() {
+  static SuiteState suite;
+  return suite;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::filesystem::path docsDirectory() {
+  const char* value = std::getenv("SALAMANDER_FIDELITY_DOCS");
+  return value && *value ? std::filesystem::path(value) : std::filesystem::path{};
+}
+
+void writeImage(const std::filesystem::path& path, const output::ReadbackImage& image) {
+  auto status = output::writePng(path, image.width, image.height, image.rgba8);
+  EXPECT_TRUE(status.ok()) << (status.ok() ? "" : status.error().message);
+}
+
+// reference | Salamander | amplified difference, each panel at half size.
+output::ReadbackImage strip(const output::ReadbackImage& reference, const output::ReadbackImage& ours,
+                            const std::vector<bool>& mask) {
+  const output::ReadbackImage difference = fidelity::amplifiedDifference(
+      fidelity::decodeGamma(ours), fidelity::decodeGamma(reference), mask, kDifferenceGain);
+  return fidelity::sideBySide(
+      {fidelity::halfSize(reference), fidelity::halfSize(ours), fidelity::halfSize(difference)}, 4);
+}
+
+class FidelityTest : public ::testing::TestWithParam<std::string> {
+ public:
+  static void SetUpTestSuite() {
+    SuiteState& suite = state();
+    if (referenceFolder().empty() || !std::filesystem::is_directory(referenceFolder())) return;
+    const std::filesystem::path hdr = assetPath("hdri/venice_sunset_1k.hdr");
+    if (!std::filesystem::exists(hdr)) return;
+    auto context = gpu::GpuContext::create({.validation = true});
+    if (!context) {
+      suite.error = context.error().message;
+      return;
+    }
+    suite.context = std::move(context).value();
+    auto panorama = scene::loadHdr(hdr);
+    if (!panorama) {
+      suite.error = panorama.error().message;
+      return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    auto environment = passes::bakeEnvironment(*suite.context, *panorama, passes::EnvironmentSettings{});
+    if (!environment) {
+      suite.error = environment.error().message;
+      return;
+    }
+    suite.environment = std::make_unique<passes::Environment>(std::move(environment).value());
+    suite.bakeSeconds = secondsSince(start);
+    std::printf("[fidelity] IBL bake (Sample Viewer filtering) %.1f s\n", suite.bakeSeconds);
+  }
+
+  static void TearDownTestSuite() {
+    SuiteState& suite = state();
+    if (!suite.results.empty()) report(suite);
+    if (!suite.context) return;
+    suite.context->waitIdle();
+    suite.environment.reset();
+    const auto validation = suite.context->validationCounters();
+    suite.context.reset();
+    EXPECT_EQ(validation->errors.load(), 0u) << "validation errors (see the log above)";
+    EXPECT_EQ(validation->warnings.load(), 0u) << "validation warnings not on the allow-list (see the log above)";
+  }
+
+ protected:
+  void SetUp() override {
+    if (referenceFolder().empty() || !std::filesystem::is_directory(referenceFolder())) {
+      GTEST_SKIP() << "needs ../shared/reference/sample-viewer (absent in a fresh clone)";
+    }
+    if (!std::filesystem::exists(assetPath("hdri/venice_sunset_1k.hdr"))) {
+      GTEST_SKIP() << "needs ../shared/assets/hdri/venice_sunset_1k.hdr";
+    }
+    ASSERT_TRUE(state().error.empty()) << state().error;
+    ASSERT_TRUE(state().environment);
+  }
+
+  static void report(const SuiteState& suite) {
+    std::vector<ModelResult> ordered;
+    for (const std::string& name : fidelity::referenceModelNames()) {
+      auto found = suite.results.find(name);
+      if (found != suite.results.end()) ordered.push_back(found->second);
+    }
+    std::printf("[fidelity] linear-light comparison over the model's pixels (bar: PSNR >= %.0f dB)\n%s",
+                fidelity::kPassPsnr, fidelity::consoleTable(ordered).c_str());
+    const std::string table = fidelity::markdownTable(ordered);
+    for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
+      if (directory.empty()) continue;
+      std::filesystem::create_directories(directory);
+      std::ofstream(directory / "table.md") << table;
+    }
+  }
+};
+
+TEST(FidelityReferences, CoverEveryModelOfTheReferenceSet) {
+  if (referenceFolder().empty()) GTEST_SKIP() << "needs ../shared/reference/sample-viewer (absent in a fresh clone)";
+  const auto& names = fidelity::referenceModelNames();
+  const std::set<std::string> known(names.begin(), names.end());
+  std::size_t found = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(referenceFolder())) {
+    const std::string file = entry.path().filename().string();
+    const std::string suffix = std::string(fidelity::referenceSuffix(ReferenceKind::None)) + ".json";
+    if (file.size() <= suffix.size() || file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string model = file.substr(0, file.size() - suffix.size());
+    EXPECT_TRUE(known.count(model)) << model << " has a reference but no fidelity test";
+    ++found;
+  }
+  EXPECT_EQ(found, names.size()) << "a model of the list has no reference image";
+}
+
+TEST_P(FidelityTest, MatchesTheSampleViewer) {
+  SuiteState& suite = state();
+  const std::string& model = GetParam();
+  const std::filesystem::path shared = sharedDirectory();
+  auto none = fidelity::readReferenceView(shared, model, ReferenceKind::None);
+  ASSERT_TRUE(none.ok()) << none.error().message;
+  auto noBackground = fidelity::readReferenceView(shared, model, ReferenceKind::NoBackground);
+  ASSERT_TRUE(noBackground.ok()) << noBackground.error().message;
+  auto neutral = fidelity::readReferenceView(shared, model, ReferenceKind::PbrNeutral);
+  ASSERT_TRUE(neutral.ok()) << neutral.error().message;
+  auto referenceNone = output::readPng(none->image);
+  ASSERT_TRUE(referenceNone.ok()) << referenceNone.error().message;
+  auto referenceMask = output::readPng(noBackground->image);
+  ASSERT_TRUE(referenceMask.ok()) << referenceMask.error().message;
+  auto referenceNeutral = output::readPng(neutral->image);
+  ASSERT_TRUE(referenceNeutral.ok()) << referenceNeutral.error().message;
+  const std::vector<bool> mask = fidelity::modelMask(*referenceMask);
+
+  const auto start = std::chrono::steady_clock::now();
+  auto renderer = fidelity::ModelRenderer::create(*suite.context, none->model, *suite.environment,
+                                                  {referenceNone->width, referenceNone->height});
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const renderer::RenderSettings noneSettings = fidelity::referenceSettings(*none, shared::kTonemapNone);
+  const output::ReadbackImage oursNone = (*renderer)->render(none->camera, noneSettings);
+  const output::ReadbackImage oursNeutral =
+      (*renderer)->render(neutral->camera, fidelity::referenceSettings(*neutral, shared::kTonemapKhronosPbrNeutral));
+  // The same without the multi-scatter term: shows how much of the match the Sample Viewer's own
+  // multi-scatter compensation accounts for.
+  renderer::RenderSettings singleScatterSettings = noneSettings;
+  singleScatterSettings.multiScatter = false;
+  const output::ReadbackImage oursSingleScatter = (*renderer)->render(none->camera, singleScatterSettings);
+
+  ModelResult result;
+  result.model = model;
+  result.renderSeconds = secondsSince(start);
+  const fidelity::LinearImage linearReference = fidelity::decodeGamma(*referenceNone);
+  const fidelity::LinearImage linearNone = fidelity::decodeGamma(oursNone);
+  result.none = fidelity::compareLinear(linearNone, linearReference, mask);
+  result.background = fidelity::compareLinear(linearNone, linearReference, fidelity::invertMask(mask));
+  result.neutral = fidelity::compareLinear(fidelity::decodeGamma(oursNeutral), fidelity::decodeGamma(*referenceNeutral),
+                                           mask);
+  result.singleScatter = fidelity::compareLinear(fidelity::decodeGamma(oursSingleScatter), linearReference, mask);
+  suite.results[model] = result;
+
+  for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
+    if (directory.empty()) continue;
+    writeImage(directory / (model + ".png"), strip(*referenceNone, oursNone, mask));
+    writeImage(directory / (model + "_pbr_neutral.png"), strip(*referenceNeutral, oursNeutral, mask));
+  }
+  // Full-size renders for a closer look (not for the docs: too large).
+  writeImage(outputDirectory() / "fidelity" / "full" / (model + "_none.png"), oursNone);
+  writeImage(outputDirectory() / "fidelity" / "full" / (model + "_pbr_neutral.png"), oursNeutral);
+  writeImage(outputDirectory() / "fidelity" / "full" / (model + "_single_scatter.png"), oursSingleScatter);
+
+  ASSERT_GT(result.none.pixels, 0u) << "the reference mask is empty";
+  EXPECT_GE(result.none.psnr, fidelity::kPassPsnr)
+      << model << ", tone mapping none: MAE " << result.none.meanAbsoluteError << ", worst 1% "
+      << result.none.worstPercentError << "; reproduce with: salamander " << none->model.string()
+      << " --headless --size 512x512 --env venice_sunset_1k.hdr --sun off --tonemap none --sample-viewer --camera \""
+      << fidelity::cameraArgument(none->camera) << "\"";
+  EXPECT_GE(result.neutral.psnr, fidelity::kPassPsnr)
+      << model << ", Khronos PBR Neutral: MAE " << result.neutral.meanAbsoluteError << ", worst 1% "
+      << result.neutral.worstPercentError;
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityTest, ::testing::ValuesIn(fidelity::referenceModelNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+}  // namespace
+}  // namespace salamander::test

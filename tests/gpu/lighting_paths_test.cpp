@@ -1,0 +1,102 @@
+// The two lighting paths (fragment: every light at every pixel; compute: lights culled per 16x16 tile)
+// render the default scene with 64 extra lights to the same image on lavapipe, validation on. Compared
+// as the app shows it: tone-mapped (Khronos PBR Neutral, the default) into an 8-bit sRGB target; the
+// mean absolute difference must stay under one code value (1/255) per channel. The light-count view
+// shows that the compute path really culls (tiles see fewer lights than the frame has).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "renderer/camera.h"
+#include "scene/default_scene.h"
+#include "support/gpu_test_support.h"
+#include "support/render_helpers.h"
+
+namespace salamander::test {
+namespace {
+
+class LightingPathsTest : public GpuTest {
+ protected:
+  // 320x180: the last tile row is partial (180 = 11 * 16 + 4), which the compute path must handle.
+  static constexpr VkExtent2D kExtent{320, 180};
+  static constexpr std::uint32_t kExtraLights = 64;
+
+  void SetUp() override {
+    GpuTest::SetUp();
+    scene_ = scene::makeDefaultScene();
+    render_ = prepareRender(context(), scene_, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+                            kExtent, VK_FORMAT_R8G8B8A8_SRGB);
+    ASSERT_TRUE(render_.session);
+    render_.session->renderer().setExtraLights(kExtraLights, 1);
+    ASSERT_FALSE(scene_.cameras.empty());
+    camera_ = renderer::fromSceneCamera(scene_.cameras.front(), scene_.bounds);
+  }
+  // The render's GPU objects must go before GpuTest destroys the context.
+  void TearDown() override {
+    render_ = {};
+    GpuTest::TearDown();
+  }
+
+  output::ReadbackImage renderWith(renderer::LightingPath path, std::uint32_t debugView = shared::kViewFinal) {
+    renderer::RenderSettings settings;
+    settings.exposureEv = -2.0f;  // the app's exposure for the built-in scene
+    settings.lighting = path;
+    settings.debugView = debugView;
+    return render_.session->render(2, camera_, settings);
+  }
+
+  scene::CpuScene scene_;
+  TestRender render_;
+  renderer::CameraState camera_;
+};
+
+TEST_F(LightingPathsTest, FragmentAndComputeProduceTheSameImage) {
+  const output::ReadbackImage fragment = renderWith(renderer::LightingPath::Fragment);
+  const output::ReadbackImage compute = renderWith(renderer::LightingPath::Compute);
+  saveForInspection(fragment, "lighting_paths_fragment");
+  saveForInspection(compute, "lighting_paths_compute");
+  ASSERT_EQ(fragment.rgba8.size(), compute.rgba8.size());
+  ASSERT_EQ(fragment.rgba8.size(), std::size_t{kExtent.width} * kExtent.height * 4);
+
+  double difference[3] = {0.0, 0.0, 0.0};
+  int largest = 0;
+  double fragmentSum = 0.0;
+  for (std::size_t index = 0; index < fragment.rgba8.size(); ++index) {
+    if (index % 4 == 3) continue;
+    const int delta = std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index]));
+    difference[index % 4] += delta;
+    largest = std::max(largest, delta);
+    fragmentSum += fragment.rgba8[index];
+  }
+  const double pixels = double(kExtent.width) * kExtent.height;
+  EXPECT_GT(fragmentSum / (pixels * 3.0), 20.0) << "the image should not be black";
+  for (int channel = 0; channel < 3; ++channel) {
+    EXPECT_LT(difference[channel] / pixels, 1.0) << "channel " << channel << ": mean |fragment - compute| in 1/255";
+  }
+  RecordProperty("largestDifference", largest);
+  std::printf("mean |fragment - compute| (1/255): %.4f %.4f %.4f, largest %d\n", difference[0] / pixels,
+              difference[1] / pixels, difference[2] / pixels, largest);
+}
+
+TEST_F(LightingPathsTest, LightCountViewShowsPerTileCulling) {
+  const std::size_t frameLights = render_.session->renderer().lightCount();
+  ASSERT_GE(frameLights, kExtraLights);
+  // The fragment path shades every light everywhere: one colour on every surface pixel.
+  const output::ReadbackImage fragment = renderWith(renderer::LightingPath::Fragment, shared::kViewLightCount);
+  const output::ReadbackImage compute = renderWith(renderer::LightingPath::Compute, shared::kViewLightCount);
+  saveForInspection(compute, "lighting_paths_light_count");
+  // Pixels near the bottom are floor (a surface) in the default scene's camera.
+  const std::uint32_t y = kExtent.height - 4;
+  std::size_t differing = 0;
+  for (std::uint32_t x = 0; x < kExtent.width; ++x) {
+    const std::size_t index = (std::size_t{y} * kExtent.width + x) * 4;
+    const int delta = std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index])) +
+                      std::abs(int(fragment.rgba8[index + 1]) - int(compute.rgba8[index + 1])) +
+                      std::abs(int(fragment.rgba8[index + 2]) - int(compute.rgba8[index + 2]));
+    if (delta > 8) ++differing;
+  }
+  EXPECT_GT(differing, kExtent.width / 4) << "tiles should see fewer lights than the frame's " << frameLights;
+}
+
+}  // namespace
+}  // namespace salamander::test

@@ -1,0 +1,179 @@
+// Long runs: many headless frames of the default scene with per-frame churn (the camera moves every frame,
+// the number of point lights changes every few frames, the offscreen target is resized periodically), with
+// validation on (the fixture fails the test on any message), host memory (RSS from /proc/self/statm) and
+// GPU memory (the allocator's totalBytes) asserted flat after warm-up. And resize storms.
+//
+// Frame counts, honestly: the issue asks for 10,000 frames with a resize every 500. On lavapipe with the
+// validation layer that takes several minutes on a 2-core CI machine (measured: see the report printed by
+// the test), too long for every `make test`. So by default the test renders 1,000 frames and resizes every
+// 100 (ten resizes, more churn per frame than the issue's); SALAMANDER_LONG_RUN=1 runs the issue's 10,000
+// frames with a resize every 500. The resolution is tiny (32x32, 256-texel shadow cascades) because the
+// point is resource churn, not pixels.
+//
+// The frame statistics (stats::FrameStatistics) keep every frame's timings by design (medians and
+// percentiles need them): about 100 bytes a frame. The test clears them at each checkpoint, as the
+// benchmark does after its warm-up, so that the RSS check measures everything else.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "renderer/camera.h"
+#include "scene/default_scene.h"
+#include "support/gpu_test_support.h"
+#include "support/render_helpers.h"
+
+namespace salamander::test {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Resident set size of this process in bytes.
+std::uint64_t residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t totalPages = 0;
+  std::uint64_t residentPages = 0;
+  statm >> totalPages >> residentPages;
+  return residentPages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+}
+
+double mebibytes(std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
+
+class LongRunTest : public GpuTest {
+ protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    if (HasFatalFailure()) return;
+    scene_ = scene::makeDefaultScene();
+    render_ = prepareRender(context(), scene_, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+                            kExtentA, VK_FORMAT_R8G8B8A8_SRGB);
+    base_ = renderer::fromSceneCamera(scene_.cameras.front(), scene_.bounds);
+  }
+  void TearDown() override {
+    // Users first, before the fixture destroys the context.
+    render_.session.reset();
+    render_.environment.reset();
+    render_.scene.reset();
+    GpuTest::TearDown();
+  }
+
+  // The camera orbits the scene's target, one small step per frame.
+  renderer::CameraState cameraAt(std::uint64_t frame) const {
+    renderer::CameraState camera = base_;
+    const glm::vec3 offset = base_.eye - base_.target;
+    const float angle = static_cast<float>(frame) * 0.013f;
+    camera.eye = base_.target + glm::vec3(offset.x * std::cos(angle) - offset.z * std::sin(angle), offset.y,
+                                          offset.x * std::sin(angle) + offset.z * std::cos(angle));
+    return camera;
+  }
+
+  std::uint64_t gpuBytes() const {
+    context_->collectGarbage();  // what was released and is no longer in use
+    return context_->allocator().report().totalBytes;
+  }
+
+  static constexpr VkExtent2D kExtentA{32, 32};
+  static constexpr VkExtent2D kExtentB{40, 24};
+  scene::CpuScene scene_;
+  TestRender render_;
+  renderer::CameraState base_;
+};
+
+TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
+  ASSERT_TRUE(render_.session);
+  const char* longRun = std::getenv("SALAMANDER_LONG_RUN");
+  const bool full = longRun != nullptr && std::string(longRun) == "1";
+  const std::uint32_t frames = full ? 10000 : 1000;
+  const std::uint32_t resizeEvery = full ? 500 : 100;
+  const std::uint32_t framesPerCall = 5;  // lights change between render() calls: every 5 frames
+  const std::uint32_t warmupResizes = 2;  // both extents seen twice before the first checkpoint
+
+  struct Checkpoint {
+    std::uint32_t frame;
+    VkExtent2D extent;
+    std::uint64_t resident;
+    std::uint64_t gpu;
+    std::uint32_t allocations;
+  };
+  std::vector<Checkpoint> checkpoints;
+  renderer::RenderSettings settings;
+  const auto start = Clock::now();
+  std::uint32_t frame = 0;
+  while (frame < frames) {
+    const std::uint32_t lights = (frame / framesPerCall * 37) % 257;  // 0..256, a different count each call
+    render_.session->renderer().setExtraLights(lights, frame);
+    settings.lighting = (frame / framesPerCall) % 2 == 0 ? renderer::LightingPath::Compute : renderer::LightingPath::Fragment;
+    const std::uint32_t first = frame;
+    (void)render_.session->render(framesPerCall, [&](std::uint32_t index) { return cameraAt(first + index); }, settings);
+    frame += framesPerCall;
+    if (frame % resizeEvery == 0) {
+      const std::uint32_t resize = frame / resizeEvery;
+      const VkExtent2D extent = resize % 2 == 0 ? kExtentA : kExtentB;
+      ASSERT_TRUE(render_.session->resize(extent).ok());
+      render_.session->statistics().clear();
+      if (resize >= warmupResizes * 2) {
+        const std::uint64_t gpu = gpuBytes();
+        checkpoints.push_back({frame, extent, residentBytes(), gpu, context().allocator().report().allocationCount});
+      }
+    }
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("%u frames (resize every %u) in %.1f s: %.2f ms a frame\n", frames, resizeEvery, seconds,
+              seconds * 1000.0 / frames);
+  for (const Checkpoint& checkpoint : checkpoints) {
+    std::printf("  frame %5u at %ux%u: RSS %.2f MiB, GPU %.2f MiB in %u allocations\n", checkpoint.frame,
+                checkpoint.extent.width, checkpoint.extent.height, mebibytes(checkpoint.resident),
+                mebibytes(checkpoint.gpu), checkpoint.allocations);
+  }
+  ASSERT_GE(checkpoints.size(), 4u);
+
+  // GPU memory: exactly the same at every checkpoint of the same extent (nothing accumulates).
+  for (const Checkpoint& checkpoint : checkpoints) {
+    const Checkpoint& reference = checkpoint.extent.width == checkpoints[0].extent.width ? checkpoints[0] : checkpoints[1];
+    EXPECT_EQ(checkpoint.gpu, reference.gpu) << "GPU memory changed by frame " << checkpoint.frame;
+    EXPECT_EQ(checkpoint.allocations, reference.allocations) << "GPU allocations changed by frame " << checkpoint.frame;
+  }
+  // Host memory: after warm-up the RSS may move by allocator noise, not grow with the frame count. The bound
+  // catches a leak of 256 bytes a frame over the measured frames (or 512 KiB, whichever is larger).
+  const std::uint32_t measuredFrames = checkpoints.back().frame - checkpoints.front().frame;
+  const std::int64_t growth = static_cast<std::int64_t>(checkpoints.back().resident) -
+                              static_cast<std::int64_t>(checkpoints.front().resident);
+  const std::int64_t bound = std::max<std::int64_t>(512 << 10, std::int64_t{256} * measuredFrames);
+  EXPECT_LT(growth, bound) << "RSS grew by " << growth << " bytes over " << measuredFrames << " frames";
+}
+
+TEST_F(LongRunTest, ResizeStormsKeepMemoryFlat) {
+  ASSERT_TRUE(render_.session);
+  const renderer::RenderSettings settings;
+  (void)render_.session->render(2, base_, settings);
+  const std::uint64_t gpuBefore = gpuBytes();
+  const std::uint32_t allocationsBefore = context().allocator().report().allocationCount;
+  const VkExtent2D sizes[] = {{1, 1}, {17, 3}, {3, 97}, {64, 48}, {33, 33}, {2, 200}, {128, 8}, {31, 1}};
+  const auto start = Clock::now();
+  // A storm with no frame in between (a window being dragged), then one with a frame after each resize.
+  for (int round = 0; round < 40; ++round) {
+    ASSERT_TRUE(render_.session->resize(sizes[round % std::size(sizes)]).ok());
+  }
+  for (int round = 0; round < 24; ++round) {
+    const VkExtent2D extent = sizes[(round * 3) % std::size(sizes)];
+    ASSERT_TRUE(render_.session->resize(extent).ok());
+    const output::ReadbackImage image = render_.session->render(1, cameraAt(round), settings);
+    ASSERT_EQ(image.width, extent.width);
+    ASSERT_EQ(image.height, extent.height);
+  }
+  ASSERT_TRUE(render_.session->resize(kExtentA).ok());
+  (void)render_.session->render(2, base_, settings);
+  std::printf("64 resizes in %.1f s\n", std::chrono::duration<double>(Clock::now() - start).count());
+  EXPECT_EQ(context().allocator().report().allocationCount, allocationsBefore);
+  EXPECT_EQ(gpuBytes(), gpuBefore) << "GPU memory after the storm differs from before it";
+}
+
+}  // namespace
+}  // namespace salamander::test

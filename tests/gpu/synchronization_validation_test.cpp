@@ -1,0 +1,143 @@
+// Synchronization validation and best-practices checks (on top of the core validation every GPU test has)
+// over every pass the renderer can record: the IBL bake, shadow cascades, depth prepass, G-buffer, both
+// lighting paths, skybox, forward blend, tone mapping, the readback, across frames in flight and a resize,
+// for the default scene and real assets. Any validation error fails the variant that caused it (checked
+// after each one, so the failure names it) and any warning not on the allow-list in src/gpu/context.cpp
+// fails the test; the fixture's TearDown then destroys the context and counts again, which catches every
+// Vulkan object still alive at vkDestroyDevice (the layer reports each as an error).
+#include <chrono>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "renderer/camera.h"
+#include "scene/default_scene.h"
+#include "scene/gltf_loader.h"
+#include "support/gpu_test_support.h"
+#include "support/render_helpers.h"
+#include "support/test_paths.h"
+
+namespace salamander::test {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class SynchronizationValidationTest : public GpuTest {
+ protected:
+  gpu::ContextOptions contextOptions() const override {
+    return {.validation = true, .synchronizationValidation = true, .bestPractices = true};
+  }
+
+  // Counts of the messages so far; each variant must add none.
+  struct Counts {
+    std::uint32_t errors = 0;
+    std::uint32_t warnings = 0;
+  };
+  Counts counts() const { return {context_->validation().errors.load(), context_->validation().warnings.load()}; }
+  void expectNoNewMessages(const Counts& before, const std::string& variant) const {
+    const Counts now = counts();
+    EXPECT_EQ(now.errors, before.errors) << variant << ": validation errors (see the log above)";
+    EXPECT_EQ(now.warnings, before.warnings) << variant << ": validation warnings not on the allow-list";
+  }
+
+  // Uploads `scene`, bakes the environment and renders every variant of the frame for 3 frames each (with 2
+  // frames in flight, so slot reuse and cross-frame hazards are covered), then resizes and renders again.
+  void renderEveryVariant(const scene::CpuScene& scene, VkExtent2D extent, VkFormat format) {
+    const auto start = Clock::now();
+    Counts before = counts();
+    TestRender render = prepareRender(context(), scene, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+                                      extent, format);
+    ASSERT_TRUE(render.session);
+    expectNoNewMessages(before, "upload and IBL bake");
+    const renderer::CameraState camera = scene.cameras.empty()
+                                             ? renderer::frameBounds(scene.bounds, glm::radians(45.0f))
+                                             : renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+    struct Variant {
+      const char* name;
+      renderer::RenderSettings settings;
+      std::uint32_t extraLights;
+    };
+    renderer::RenderSettings compute;
+    renderer::RenderSettings fragment;
+    fragment.lighting = renderer::LightingPath::Fragment;
+    renderer::RenderSettings bare;  // the passes' "off" branches: no shadows, no IBL, no sun
+    bare.shadows = false;
+    bare.imageBasedLighting = false;
+    bare.sun.enabled = false;
+    renderer::RenderSettings debugView;
+    debugView.debugView = shared::kViewShadowCascades;
+    renderer::RenderSettings lightCountView = fragment;
+    lightCountView.debugView = shared::kViewLightCount;
+    const Variant variants[] = {
+        {"compute lighting", compute, 0},
+        {"fragment lighting", fragment, 0},
+        {"no shadows, no IBL, no sun", bare, 0},
+        {"shadow cascade view", debugView, 0},
+        {"compute lighting with 200 point lights", compute, 200},
+        {"fragment lighting, light count view, 200 point lights", lightCountView, 200},
+    };
+    for (const Variant& variant : variants) {
+      before = counts();
+      render.session->renderer().setExtraLights(variant.extraLights, 3);
+      (void)render.session->render(3, camera, variant.settings);
+      expectNoNewMessages(before, variant.name);
+    }
+    before = counts();
+    const VkExtent2D resized{extent.width / 2 + 3, extent.height / 2 + 1};  // odd sizes: partial tiles
+    ASSERT_TRUE(render.session->resize(resized).ok());
+    const output::ReadbackImage image = render.session->render(3, camera, compute);
+    EXPECT_EQ(image.width, resized.width);
+    expectNoNewMessages(before, "after a resize");
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    std::printf("%s: %zu triangles, every variant in %.1f s\n", scene.name.c_str(),
+                static_cast<std::size_t>(scene.triangleCount()), seconds);
+  }
+
+  void renderAsset(const std::string& relative, VkExtent2D extent) {
+    const std::filesystem::path path = assetPath(relative);
+    SKIP_WITHOUT_ASSET(path);
+    auto scene = scene::loadGltf(path);
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    renderEveryVariant(*scene, extent, VK_FORMAT_R8G8B8A8_SRGB);
+  }
+};
+
+TEST_F(SynchronizationValidationTest, DefaultSceneEveryPassAndVariant) {
+  renderEveryVariant(scene::makeDefaultScene(), {96, 64}, VK_FORMAT_R8G8B8A8_SRGB);
+}
+
+TEST_F(SynchronizationValidationTest, DefaultSceneFloatOutput) {
+  // The tests' linear float target: a different tone-map pipeline and readback size.
+  renderEveryVariant(scene::makeDefaultScene(), {64, 48}, VK_FORMAT_R32G32B32A32_SFLOAT);
+}
+
+TEST_F(SynchronizationValidationTest, DamagedHelmet) { renderAsset("DamagedHelmet/glTF-Binary/DamagedHelmet.glb", {96, 96}); }
+
+TEST_F(SynchronizationValidationTest, AlphaBlendModeTest) {
+  // Blended materials: the forward blend pass has draws to record.
+  renderAsset("AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", {96, 64});
+}
+
+TEST_F(SynchronizationValidationTest, Sponza) {
+  // Many draws, textures and materials.
+  renderAsset("Sponza/glTF-Draco-decoded/Sponza.gltf", {96, 64});
+}
+
+// The leak check itself works: an object left alive at shutdown is reported as a validation error when the
+// device is destroyed. (Every GpuTest relies on this in TearDown.)
+TEST(ShutdownLeakCheck, AnObjectLeftAliveIsReportedAtDeviceDestruction) {
+  auto created = gpu::GpuContext::create({.validation = true});
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  std::unique_ptr<gpu::GpuContext> context = std::move(created).value();
+  const auto counters = context->validationCounters();
+  VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO, .maxLod = 1.0f};
+  VkSampler sampler = VK_NULL_HANDLE;
+  ASSERT_EQ(vkCreateSampler(context->device(), &info, nullptr, &sampler), VK_SUCCESS);
+  context->setName(sampler, VK_OBJECT_TYPE_SAMPLER, "deliberately leaked sampler (expected error below)");
+  ASSERT_EQ(counters->errors.load(), 0u);
+  context.reset();  // the sampler is never destroyed
+  EXPECT_GE(counters->errors.load(), 1u) << "the validation layer did not report the leaked sampler";
+}
+
+}  // namespace
+}  // namespace salamander::test
