@@ -31,6 +31,9 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 add_library(salamander_warnings INTERFACE)
 target_compile_options(salamander_warnings INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor
   -Wno-missing-field-initializers  # designated initializers zero the rest on purpose
+  # GCC 12's -Wrestrict / -Wstringop-overflow report false positives inside libstdc++'s std::string and
+  # std::vector at -O2 (GCC bugs 105329, 106199); they are off for GCC only.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-stringop-overflow>
   $<$<BOOL:${SALAMANDER_WERROR}>:-Werror>)
 
 add_library(salamander_sanitize INTERFACE)

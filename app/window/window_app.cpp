@@ -10,14 +10,13 @@
 #include "app/run_headless.h"
 #include "app/window/headless_frames.h"
 #include "core/log.h"
+#include "ui/key_bindings.h"
 #include "ui/shader_compiler.h"
 
 namespace salamander::app {
 
 namespace {
 
-constexpr std::uint32_t kDebugViewCount = 12;
-constexpr std::uint32_t kTonemapperCount = 5;
 constexpr std::uint64_t kDefaultCaptureFrame = 10;  // lets the swapchain and timings settle first
 
 double secondsNow() {
@@ -43,31 +42,18 @@ WindowApp::WindowApp(const Options& options, output::Window& window, gpu::GpuCon
 }
 
 void WindowApp::handleKey(const output::KeyPress& press) {
-  const bool shift = (press.mods & GLFW_MOD_SHIFT) != 0;
-  if (press.key >= GLFW_KEY_1 && press.key <= GLFW_KEY_9) {
-    settings_.debugView = static_cast<std::uint32_t>(press.key - GLFW_KEY_1);  // 1 = final, 2 = albedo, ...
-    return;
-  }
-  switch (press.key) {
-    case GLFW_KEY_0: settings_.debugView = 9; break;
-    case GLFW_KEY_TAB:
-      settings_.debugView = (settings_.debugView + (shift ? kDebugViewCount - 1 : 1)) % kDebugViewCount;
-      break;
-    case GLFW_KEY_T:
-      settings_.tonemapper = (settings_.tonemapper + (shift ? kTonemapperCount - 1 : 1)) % kTonemapperCount;
-      break;
-    case GLFW_KEY_F1:
-    case GLFW_KEY_GRAVE_ACCENT: overlayVisible_ = !overlayVisible_; break;
-    case GLFW_KEY_V: vsync_ = !vsync_; break;
-    case GLFW_KEY_F11: window_.toggleFullscreen(); break;
-    case GLFW_KEY_F12: takeScreenshot(); break;
-    case GLFW_KEY_R: reloadRequested_ = true; break;
-    case GLFW_KEY_C:
+  switch (ui::applyKey(press.key, press.mods, settings_)) {
+    case ui::KeyAction::None: break;
+    case ui::KeyAction::ToggleOverlay: overlayVisible_ = !overlayVisible_; break;
+    case ui::KeyAction::ToggleVsync: vsync_ = !vsync_; break;
+    case ui::KeyAction::ToggleFullscreen: window_.toggleFullscreen(); break;
+    case ui::KeyAction::Screenshot: takeScreenshot(); break;
+    case ui::KeyAction::ReloadShaders: reloadRequested_ = true; break;
+    case ui::KeyAction::ToggleCameraMode:
       camera_.setMode(camera_.mode() == ui::CameraMode::Fly ? ui::CameraMode::Orbit : ui::CameraMode::Fly);
       break;
-    case GLFW_KEY_H: camera_.home(); break;
-    case GLFW_KEY_ESCAPE: window_.requestClose(); break;
-    default: break;
+    case ui::KeyAction::CameraHome: camera_.home(); break;
+    case ui::KeyAction::Quit: window_.requestClose(); break;
   }
 }
 

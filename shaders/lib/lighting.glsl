@@ -53,13 +53,12 @@ float sunVisibility(vec3 position, vec3 normal) {
   if ((frame.flags & kFlagShadows) == 0u) return 1.0;
   float viewDistance = -(frame.view * vec4(position, 1.0)).z;
   uint cascade = cascadeFor(viewDistance);
-  // Normal offset against acne. The PCF kernel compares this point's depth with the receiver's own depth
-  // up to 2.5 texels away, where a surface tilted by angle t from the light is nearer to it by
-  // 2.5 texels * cot(t); the rasterizer's slope-scaled bias covers ~1.5 texels * cot(t) (less when the
-  // slope runs diagonally in the map), and lifting the point by d along the normal covers d / sin(t)
-  // texels * cot(t)... i.e. d >= (2.5 - bias) * cos(t) texels. 1 + 1.5 sin(angle between n and l) texels
-  // satisfies that at every angle with margin, and stays one texel (no peter-panning) under a light
-  // straight above.
+  // Normal offset against acne, in texels of this cascade. PCF compares this point's depth with the
+  // receiver's own depth up to 2.5 texels away, where a surface at angle t to the light is nearer to it by
+  // 2.5 * cot(t) texels; the rasterizer's slope-scaled bias covers about 1.5 * cot(t) (less when the slope
+  // runs diagonally in the map), and lifting the point by d texels along the normal brings it d / sin(t)
+  // nearer. So d >= (2.5 - 1.5) * cos(t) is needed, more on diagonals: 1 + 1.5 * sin(angle between n and
+  // l) keeps a margin at every angle and stays one texel (no peter-panning) under a light straight above.
   float NdotL = clamp(dot(normal, frame.sunDirection.xyz), 0.0, 1.0);
   float offsetTexels = 1.0 + 1.5 * sqrt(1.0 - NdotL * NdotL);
   vec3 offsetPosition = position + normal * cascadeTexelWorldSize(cascade) * offsetTexels;

@@ -8,14 +8,13 @@
 
 #include "core/check.h"
 #include "renderer/render_settings.h"
+#include "ui/key_bindings.h"
 #include "ui/overlay.h"
 
 namespace salamander::ui {
 
 namespace {
 
-constexpr std::uint32_t kDebugViewCount = 12;
-constexpr std::uint32_t kTonemapperCount = 5;
 constexpr float kPanelWidth = 360.0f;
 
 std::string bytesText(VkDeviceSize bytes) {

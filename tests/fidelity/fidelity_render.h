@@ -28,6 +28,7 @@ inline renderer::RenderSettings referenceSettings(const ReferenceView& view, std
   settings.iblIntensity = 1.0f;
   settings.environmentRotationDegrees = view.environmentRotationDegrees;
   settings.gammaOutput = true;
+  if (std::getenv("FIDELITY_FRAGMENT")) settings.lighting = renderer::LightingPath::Fragment;
   return settings;
 }
 

@@ -363,7 +363,9 @@ TEST_F(LightingPhysicsTest, RangeWindowFadesToZeroAtTheLightsRange) {
 const glm::dvec3 kOccluderMinimum{-1.0, 2.0, -1.0};
 const glm::dvec3 kOccluderMaximum{1.0, 4.0, 1.0};
 constexpr float kShadowDistance = 30.0f;
-// The expected edge blur: the PCF footprint (4x4 bilinear taps, +-2.5 texels) plus the normal offset.
+// How far from the geometric edge a pixel may be in penumbra: the PCF footprint (4x4 bilinear taps, up to
+// 2.5 texels out, lightly weighted there) plus the normal offset's sideways shift of the lookup
+// (lighting.glsl: (1 + 1.5 sin) texels along the normal, about 1 texel sideways at these sun angles).
 constexpr double kShadowMarginTexels = 4.0;
 
 // World units per shadow texel of the cascade that shades `point`, as the renderer fits them.
@@ -372,7 +374,7 @@ double cascadeTexelAt(const renderer::CameraState& camera, const renderer::Rende
   const glm::mat4 view = camera.view();
   const passes::Cascades cascades = passes::fitCascades({.view = view,
                                                          .yfov = camera.yfov,
-                                                         .aspect = 1.0f,
+                                                         .aspect = static_cast<float>(kExtent.width) / kExtent.height,
                                                          .znear = camera.znear,
                                                          .shadowDistance = settings.shadowDistance,
                                                          .towardsSun = glm::vec3(towardsSun(settings.sun)),

@@ -22,6 +22,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
 class SynchronizationValidationTest : public GpuTest {
  protected:
   gpu::ContextOptions contextOptions() const override {
@@ -76,11 +78,14 @@ class SynchronizationValidationTest : public GpuTest {
         {"compute lighting with 200 point lights", compute, 200},
         {"fragment lighting, light count view, 200 point lights", lightCountView, 200},
     };
+    std::printf("%s: upload and bake %.1f s\n", scene.name.c_str(), secondsSince(start));
     for (const Variant& variant : variants) {
+      const auto variantStart = Clock::now();
       before = counts();
       render.session->renderer().setExtraLights(variant.extraLights, 3);
       (void)render.session->render(3, camera, variant.settings);
       expectNoNewMessages(before, variant.name);
+      std::printf("  %s: %.1f s\n", variant.name, secondsSince(variantStart));
     }
     before = counts();
     const VkExtent2D resized{extent.width / 2 + 3, extent.height / 2 + 1};  // odd sizes: partial tiles
@@ -88,9 +93,8 @@ class SynchronizationValidationTest : public GpuTest {
     const output::ReadbackImage image = render.session->render(3, camera, compute);
     EXPECT_EQ(image.width, resized.width);
     expectNoNewMessages(before, "after a resize");
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    std::printf("%s: %zu triangles, every variant in %.1f s\n", scene.name.c_str(),
-                static_cast<std::size_t>(scene.triangleCount()), seconds);
+    std::printf("%s: %zu triangles, everything in %.1f s\n", scene.name.c_str(),
+                static_cast<std::size_t>(scene.triangleCount()), secondsSince(start));
   }
 
   void renderAsset(const std::string& relative, VkExtent2D extent) {

@@ -4,9 +4,13 @@
 // and the shader compiler's tests need no display.
 #include <gtest/gtest.h>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <thread>
 
 #include "output/image_file.h"
 #include "output/swapchain.h"
@@ -18,6 +22,7 @@
 #include "support/render_helpers.h"
 #include "support/test_paths.h"
 #include "ui/camera_controller.h"
+#include "ui/key_bindings.h"
 #include "ui/shader_compiler.h"
 #include "ui/window_session.h"
 
@@ -185,6 +190,21 @@ TEST_F(WindowTest, PresentsResizesMinimizesRestoresAndCloses) {
   (*window)->restore();
   present(5);
 
+  // F11: fullscreen on the (Xvfb) monitor and back; each is a swapchain recreation at the new size.
+  const VkExtent2D windowed = (*window)->framebufferExtent();
+  (*window)->toggleFullscreen();
+  for (int attempt = 0; attempt < 100 && (*window)->framebufferExtent().width == windowed.width; ++attempt) {
+    (*window)->pollEvents();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE((*window)->fullscreen());
+  present(2);
+  EXPECT_EQ(windowSession.swapchain().extent().width, (*window)->framebufferExtent().width);
+  (*window)->toggleFullscreen();
+  ASSERT_TRUE(waitForSize(**window, windowed)) << "leaving fullscreen restores the window's size";
+  present(2);
+  EXPECT_EQ(windowSession.swapchain().extent().width, windowed.width);
+
   // The shaders' SPIR-V is read again; the session keeps rendering.
   const Status reloaded = windowSession.reloadRenderer();
   EXPECT_TRUE(reloaded.ok()) << (reloaded.ok() ? "" : reloaded.error().message);
@@ -251,6 +271,36 @@ TEST_F(WindowTest, ZeroSizedSurfaceHasNoSwapchainAndRecovers) {
   ASSERT_TRUE(again.ok());
   EXPECT_FALSE(*again);
   EXPECT_EQ((*swapchain)->imageCount(), 0u);
+}
+
+TEST(WindowKeyBindingsTest, NumberKeysTabAndTCycleViewsAndToneMappers) {
+  renderer::RenderSettings settings;
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_2, 0, settings), ui::KeyAction::None);
+  EXPECT_EQ(settings.debugView, shared::kViewAlbedo);
+  ui::applyKey(GLFW_KEY_1, 0, settings);
+  EXPECT_EQ(settings.debugView, shared::kViewFinal);
+  ui::applyKey(GLFW_KEY_0, 0, settings);
+  EXPECT_EQ(settings.debugView, shared::kViewShadowCascades);
+  ui::applyKey(GLFW_KEY_TAB, 0, settings);
+  ui::applyKey(GLFW_KEY_TAB, 0, settings);
+  EXPECT_EQ(settings.debugView, shared::kViewLightCount);
+  ui::applyKey(GLFW_KEY_TAB, 0, settings);
+  EXPECT_EQ(settings.debugView, shared::kViewFinal) << "Tab wraps around";
+  ui::applyKey(GLFW_KEY_TAB, GLFW_MOD_SHIFT, settings);
+  EXPECT_EQ(settings.debugView, shared::kViewLightCount) << "Shift+Tab goes back";
+  settings.tonemapper = shared::kTonemapReinhard;
+  ui::applyKey(GLFW_KEY_T, 0, settings);
+  EXPECT_EQ(settings.tonemapper, shared::kTonemapNone);
+  ui::applyKey(GLFW_KEY_T, GLFW_MOD_SHIFT, settings);
+  EXPECT_EQ(settings.tonemapper, shared::kTonemapReinhard);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_F1, 0, settings), ui::KeyAction::ToggleOverlay);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_GRAVE_ACCENT, 0, settings), ui::KeyAction::ToggleOverlay);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_V, 0, settings), ui::KeyAction::ToggleVsync);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_F11, 0, settings), ui::KeyAction::ToggleFullscreen);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_F12, 0, settings), ui::KeyAction::Screenshot);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_R, 0, settings), ui::KeyAction::ReloadShaders);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_ESCAPE, 0, settings), ui::KeyAction::Quit);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_W, 0, settings), ui::KeyAction::None) << "movement keys are polled, not pressed";
 }
 
 // Movement is speed x time: the same second of input at 10 and at 200 frames per second ends in the
