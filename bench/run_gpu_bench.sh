@@ -55,9 +55,21 @@ case "$set_name" in
     done
     ;;
   profile)
+    # The headline pair, plus G-buffer diagnostics: the same binary with gbuffer.frag variants compiled by
+    # bench/gbuffer_variants.sh into .gpu/bin/shaders-<variant> (isotropic: explicit-LOD sampling, i.e.
+    # no anisotropic filtering; untextured: no material texture reads at all).
     sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 200
     sponza_run sponza-4k-1024-fragment 3840x2160 1024 fragment 8 2
-    sponza_run sponza-4k-4096-compute 3840x2160 4096 compute 200
+    sponza_run sponza-1080p-1024-compute 1920x1080 1024 compute 200
+    sponza_run sponza-1080p-1024-fragment 1920x1080 1024 fragment 8 2
+    for variant in iso untex; do
+      if [ -d ".gpu/bin/shaders-$variant" ]; then
+        SALAMANDER_SHADER_DIR=".gpu/bin/shaders-$variant" sponza_run "sponza-4k-1024-compute-gbuffer-$variant" \
+          3840x2160 1024 compute 100
+      fi
+    done
+    run sponza-4k-1024-compute-shadow1024 "$sponza" --camera BenchCamera --size 3840x2160 --lights 1024 \
+      --shadow-resolution 1024 --frames 100
     ;;
 esac
 

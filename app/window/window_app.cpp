@@ -85,7 +85,11 @@ ui::CameraInput WindowApp::cameraInput(double scroll) {
 }
 
 void WindowApp::takeScreenshot() {
-  screenshotPath_ = std::filesystem::path("out") / ("screenshot-" + std::to_string(++screenshotCount_) + ".png");
+  // The first unused number, so screenshots of earlier runs are kept.
+  std::error_code code;
+  do {
+    screenshotPath_ = std::filesystem::path("out") / ("screenshot-" + std::to_string(++screenshotCount_) + ".png");
+  } while (std::filesystem::exists(screenshotPath_, code));
 }
 
 void WindowApp::reloadShaders() {

@@ -4,6 +4,7 @@
 #include "scene/texture_cache.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -35,6 +36,7 @@ constexpr std::size_t kHeaderChecksumOffset = 48;
 constexpr std::uint32_t kMaximumIdentityBytes = 1u << 16;
 // An entry larger than this (a 16k x 16k image) is not something this program wrote.
 constexpr std::uint64_t kMaximumPixelBytes = 1ull << 30;
+constexpr std::size_t kReadChunkBytes = 256u << 10;
 constexpr const char* kEntryExtension = ".tex";
 constexpr const char* kTemporaryMarker = ".tmp-";
 
@@ -136,33 +138,83 @@ bool writeExactly(int descriptor, const std::uint8_t* source, std::size_t size) 
 
 std::string systemMessage(int error) { return std::generic_category().message(error); }
 
+constexpr std::uint64_t kPrime1 = 0x9E3779B185EBCA87ull;
+constexpr std::uint64_t kPrime2 = 0xC2B2AE3D27D4EB4Full;
+
+// textureCacheChecksum over data arriving in pieces (any split gives the same value), so that read()
+// can checksum each chunk while it is still in the cache. Four independent multiply-rotate lanes over
+// 8-byte words keep several multiplies in flight: it runs at memory speed.
+class StreamingChecksum {
+ public:
+  void update(const std::uint8_t* data, std::size_t size) {
+    total_ += size;
+    if (pendingSize_ > 0) {
+      const std::size_t taken = std::min(size, kBlock - pendingSize_);
+      std::memcpy(pending_ + pendingSize_, data, taken);
+      pendingSize_ += taken;
+      data += taken;
+      size -= taken;
+      if (pendingSize_ < kBlock) return;
+      block(pending_);
+      pendingSize_ = 0;
+    }
+    for (; size >= kBlock; data += kBlock, size -= kBlock) block(data);
+    std::memcpy(pending_, data, size);
+    pendingSize_ = size;
+  }
+
+  [[nodiscard]] std::uint64_t finish() const {
+    std::uint64_t lanes[4] = {lanes_[0], lanes_[1], lanes_[2], lanes_[3]};
+    for (std::size_t index = 0; index < pendingSize_; ++index) {
+      lanes[0] = std::rotl(lanes[0] ^ (pending_[index] * kPrime1), 11) * kPrime2;
+    }
+    std::uint64_t hash = total_ * kPrime1;
+    for (const std::uint64_t lane : lanes) hash = std::rotl(hash ^ (lane * kPrime2), 27) * kPrime1 + kPrime2;
+    hash ^= hash >> 33;
+    hash *= kPrime2;
+    hash ^= hash >> 29;
+    hash *= kPrime1;
+    hash ^= hash >> 32;
+    return hash;
+  }
+
+ private:
+  static constexpr std::size_t kBlock = 32;
+  void block(const std::uint8_t* data) {
+    for (std::size_t lane = 0; lane < 4; ++lane) {
+      const std::uint64_t word = get<std::uint64_t>(data, lane * 8);
+      lanes_[lane] = std::rotl(lanes_[lane] + word * kPrime2, 31) * kPrime1;
+    }
+  }
+
+  std::uint64_t lanes_[4] = {kPrime1, kPrime2, ~kPrime1, ~kPrime2};
+  std::uint8_t pending_[kBlock] = {};
+  std::size_t pendingSize_ = 0;
+  std::uint64_t total_ = 0;
+};
+
+// Prepares a fresh allocation that is about to be filled. First-touch page faults, not copying, dominate
+// filling hundreds of MiB of new memory (several times the copy itself on a virtual machine, where each
+// fault traps): ask for transparent huge pages (one fault instead of 512), then pre-fault the whole range
+// in one system call (MADV_POPULATE_WRITE, Linux 5.14). Both are advice: an older kernel ignores them.
+void prepareForFilling(void* data, std::size_t size) {
+  auto advise = [data, size](std::uintptr_t alignment, int advice) {
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + alignment - 1) & ~(alignment - 1);
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + size) & ~(alignment - 1);
+    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, advice);
+  };
+  advise(std::uintptr_t{2} << 20, MADV_HUGEPAGE);
+#ifdef MADV_POPULATE_WRITE
+  advise(std::uintptr_t{4096}, MADV_POPULATE_WRITE);
+#endif
+}
+
 }  // namespace
 
 std::uint64_t textureCacheChecksum(std::span<const std::uint8_t> bytes) {
-  constexpr std::uint64_t kPrime1 = 0x9E3779B185EBCA87ull;
-  constexpr std::uint64_t kPrime2 = 0xC2B2AE3D27D4EB4Full;
-  std::uint64_t lanes[4] = {kPrime1, kPrime2, ~kPrime1, ~kPrime2};
-  const std::uint8_t* data = bytes.data();
-  const std::size_t size = bytes.size();
-  std::size_t offset = 0;
-  // Four independent lanes keep several multiplies in flight: the loop runs at memory speed.
-  for (; offset + 32 <= size; offset += 32) {
-    for (std::size_t lane = 0; lane < 4; ++lane) {
-      const std::uint64_t word = get<std::uint64_t>(data, offset + lane * 8);
-      lanes[lane] = std::rotl(lanes[lane] + word * kPrime2, 31) * kPrime1;
-    }
-  }
-  for (; offset < size; ++offset) {
-    lanes[0] = std::rotl(lanes[0] ^ (data[offset] * kPrime1), 11) * kPrime2;
-  }
-  std::uint64_t hash = static_cast<std::uint64_t>(size) * kPrime1;
-  for (const std::uint64_t lane : lanes) hash = std::rotl(hash ^ (lane * kPrime2), 27) * kPrime1 + kPrime2;
-  hash ^= hash >> 33;
-  hash *= kPrime2;
-  hash ^= hash >> 29;
-  hash *= kPrime1;
-  hash ^= hash >> 32;
-  return hash;
+  StreamingChecksum checksum;
+  checksum.update(bytes.data(), bytes.size());
+  return checksum.finish();
 }
 
 std::optional<TextureCacheKey> textureCacheKeyForFile(const std::filesystem::path& path) {
@@ -254,9 +306,21 @@ TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, 
     return corrupt(fmt::format("{} bytes where a {}x{} entry has {}", fileBytes, header.width, header.height,
                                expectedBytes));
   }
-  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(pixelBytes));
-  if (!readExactly(file.get(), pixels.data(), pixels.size())) return corrupt("truncated while reading");
-  if (textureCacheChecksum(pixels) != header.pixelChecksum) return corrupt("pixel checksum mismatch");
+  // Read through a small buffer that stays in the CPU cache, checksumming each chunk there and appending
+  // it to capacity reserved up front: the pixels are written once, never zero-filled first.
+  std::vector<std::uint8_t> pixels;
+  pixels.reserve(static_cast<std::size_t>(pixelBytes));
+  prepareForFilling(pixels.data(), pixels.capacity());
+  std::vector<std::uint8_t> chunk(std::min<std::size_t>(kReadChunkBytes, static_cast<std::size_t>(pixelBytes)));
+  StreamingChecksum checksum;
+  for (std::uint64_t remaining = pixelBytes; remaining > 0;) {
+    const std::size_t size = static_cast<std::size_t>(std::min<std::uint64_t>(remaining, chunk.size()));
+    if (!readExactly(file.get(), chunk.data(), size)) return corrupt("truncated while reading");
+    checksum.update(chunk.data(), size);
+    pixels.insert(pixels.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(size));
+    remaining -= size;
+  }
+  if (checksum.finish() != header.pixelChecksum) return corrupt("pixel checksum mismatch");
 
   // Refresh the entry's time so that trim() evicts the least recently *used* entries. Failure is harmless.
   (void)::futimens(file.get(), nullptr);

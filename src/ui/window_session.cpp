@@ -120,7 +120,9 @@ Result<FrameOutcome> WindowSession::renderFrame(const FrameRequest& request) {
   lastFrameStart_ = start;
 
   const VkExtent2D framebuffer = window_.framebufferExtent();
-  if (framebuffer.width == 0 || framebuffer.height == 0) {
+  // Iconified counts too: some platforms keep the size of an iconified window, and a FIFO present to
+  // an unmapped X11 window may never complete.
+  if (window_.minimized()) {
     outcome.minimized = true;
     lastFrameStart_.reset();  // the time spent minimised is not a frame
     return outcome;

@@ -4,8 +4,8 @@
 // submits, presents, and deals with everything a window can do to a swapchain:
 //   - out of date / suboptimal (acquire or present) and a changed framebuffer size: the swapchain is
 //     recreated (the renderer's targets resized to match) and the frame is skipped if nothing was acquired;
-//   - a 0x0 framebuffer (minimised): nothing is rendered and the outcome says so; the caller waits for
-//     events instead of spinning.
+//   - a minimised window (iconified, or a 0x0 framebuffer): nothing is rendered and the outcome says so;
+//     the caller waits for events instead of spinning.
 // Screenshots (F12) copy the presented image in the same graph and are written once the frame is done.
 #pragma once
 

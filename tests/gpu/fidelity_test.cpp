@@ -181,7 +181,15 @@ TEST_P(FidelityTest, MatchesTheSampleViewer) {
 
   const auto start = std::chrono::steady_clock::now();
   auto renderer = fidelity::ModelRenderer::create(*suite.context, none->model, *suite.environment,
-                                                  {referenceNone->width, referenceNone->height});
+                                                  std::getenv("FIDELITY_SMALL") ? VkExtent2D{128, 128} : VkExtent2D{referenceNone->width, referenceNone->height});
+  if (std::getenv("FIDELITY_SMALL")) {
+    auto st = fidelity::referenceSettings(*none, 0);
+    auto cam = none->camera;
+    if (std::getenv("FIDELITY_SUN")) { st.sun.enabled = true; st.shadows = true; }
+    if (std::getenv("FIDELITY_INF")) { cam.zfar = 0; }
+    if (std::getenv("FIDELITY_NOIBL")) { st.imageBasedLighting = false; }
+    std::printf("rendering\n"); std::fflush(stdout);
+    auto im = (*renderer)->render(cam, st); writeImage("/tmp/look/small.png", im); return; }
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const renderer::RenderSettings noneSettings = fidelity::referenceSettings(*none, shared::kTonemapNone);
   const output::ReadbackImage oursNone = (*renderer)->render(none->camera, noneSettings);
@@ -227,7 +235,7 @@ TEST_P(FidelityTest, MatchesTheSampleViewer) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityTest, ::testing::ValuesIn(fidelity::referenceModelNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& parameter) { return parameter.param; });
 
 }  // namespace
 }  // namespace salamander::test

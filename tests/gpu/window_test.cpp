@@ -12,6 +12,7 @@
 #include <fstream>
 #include <thread>
 
+#include "gpu/pipelines.h"
 #include "output/image_file.h"
 #include "output/swapchain.h"
 #include "output/window.h"
@@ -173,7 +174,9 @@ TEST_F(WindowTest, PresentsResizesMinimizesRestoresAndCloses) {
   const auto modes = windowSession.swapchain().supportedPresentModes();
   const bool hasFast = std::find(modes.begin(), modes.end(), VK_PRESENT_MODE_MAILBOX_KHR) != modes.end() ||
                        std::find(modes.begin(), modes.end(), VK_PRESENT_MODE_IMMEDIATE_KHR) != modes.end();
-  if (hasFast) EXPECT_NE(windowSession.swapchain().presentMode(), VK_PRESENT_MODE_FIFO_KHR);
+  if (hasFast) {
+    EXPECT_NE(windowSession.swapchain().presentMode(), VK_PRESENT_MODE_FIFO_KHR);
+  }
   windowSession.setVsync(true);
   present(5);
   EXPECT_EQ(windowSession.swapchain().presentMode(), VK_PRESENT_MODE_FIFO_KHR);
@@ -245,6 +248,74 @@ TEST_F(WindowTest, PresentsResizesMinimizesRestoresAndCloses) {
   (*window)->pollEvents();
   EXPECT_TRUE((*window)->shouldClose());
   session->reset();
+}
+
+// The R key's path end to end: a copy of tonemap.frag edited to output pure red is compiled by the
+// ShaderCompiler into a copy of the shader folder, the renderer is recreated from it, and the presented
+// image turns red; a broken edit is reported and the running shaders stay. The build's own sources
+// and SPIR-V are never touched (SALAMANDER_SHADER_DIR points the pipelines at the copy).
+TEST_F(WindowTest, EditedShaderIsRecompiledAndReloaded) {
+  const std::filesystem::path sourceRoot = SALAMANDER_SOURCE_DIR;
+  const std::filesystem::path tonemapSource = sourceRoot / "src" / "passes" / "tonemap" / "tonemap.frag";
+  if (!std::filesystem::exists(tonemapSource)) GTEST_SKIP() << "needs the source tree at " << sourceRoot;
+  const std::filesystem::path root = outputDirectory() / "window_reload";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "src" / "tonemap");
+  std::filesystem::copy(gpu::shaderDirectory(), root / "spv", std::filesystem::copy_options::recursive);
+  ui::ShaderCompiler compiler(root / "src", sourceRoot / "shaders", root / "spv");
+  if (!compiler.available()) GTEST_SKIP() << "glslc is not on PATH";
+  struct ShaderDirectoryOverride {
+    explicit ShaderDirectoryOverride(const std::filesystem::path& path) { setenv("SALAMANDER_SHADER_DIR", path.c_str(), 1); }
+    ~ShaderDirectoryOverride() { unsetenv("SALAMANDER_SHADER_DIR"); }
+  } shaderDirectory(root / "spv");
+
+  auto window = output::Window::create({.title = "salamander reload test", .size = {192, 108}});
+  ASSERT_TRUE(window.ok()) << window.error().message;
+  SceneOnGpu scene = uploadDefaultScene(context());
+  ASSERT_TRUE(scene.gpu && scene.environment);
+  auto session = ui::WindowSession::create(context(), **window, *scene.gpu, *scene.environment, {.shadowResolution = 256});
+  ASSERT_TRUE(session.ok()) << session.error().message;
+  const renderer::CameraState camera = renderer::fromSceneCamera(scene.cpu.cameras.front(), scene.cpu.bounds);
+  const renderer::RenderSettings settings;
+  auto centre = [&](const std::string& name) -> glm::ivec3 {
+    const std::filesystem::path path = outputDirectory() / (name + ".png");
+    auto outcome = (*session)->renderFrame({.camera = camera, .settings = &settings, .screenshotPath = path});
+    EXPECT_TRUE(outcome.ok() && outcome->screenshot && outcome->screenshot->ok());
+    auto image = output::readPng(path);
+    EXPECT_TRUE(image.ok());
+    if (!image) return glm::ivec3(-1);
+    const std::size_t index = (static_cast<std::size_t>(image->height / 2) * image->width + image->width / 2) * 4;
+    return {image->rgba8[index], image->rgba8[index + 1], image->rgba8[index + 2]};
+  };
+  const glm::ivec3 before = centre("window_reload_before");
+  EXPECT_FALSE(before.r == 255 && before.g == 0 && before.b == 0);
+
+  auto writeTonemap = [&](const std::string& from, const std::string& to, int secondsAhead) {
+    std::ifstream input(tonemapSource);
+    std::string text((std::istreambuf_iterator<char>(input)), std::istreambuf_iterator<char>());
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << "tonemap.frag no longer contains: " << from;
+    text.replace(at, from.size(), to);
+    const std::filesystem::path copy = root / "src" / "tonemap" / "tonemap.frag";
+    std::ofstream(copy) << text;
+    // Newer than every .spv in the copy, whatever the file system's time resolution.
+    std::filesystem::last_write_time(copy, std::filesystem::file_time_type::clock::now() + std::chrono::seconds(secondsAhead));
+  };
+
+  writeTonemap("outColor = vec4(color, 1.0);", "outColor = vec4(1.0, 0.0, 0.0, 1.0);", 2);
+  const ui::ShaderCompileReport compiled = compiler.compileChanged();
+  ASSERT_TRUE(compiled.ok()) << compiled.messages;
+  EXPECT_EQ(compiled.compiled, std::vector<std::string>{"tonemap.frag"});
+  const Status reloaded = (*session)->reloadRenderer();
+  ASSERT_TRUE(reloaded.ok()) << reloaded.error().message;
+  EXPECT_EQ(centre("window_reload_red"), glm::ivec3(255, 0, 0)) << "the recompiled tone mapper draws pure red";
+
+  writeTonemap("outColor = vec4(color, 1.0);", "outColor = vec4(color, 1.0) + missingFunction();", 4);
+  const ui::ShaderCompileReport broken = compiler.compileChanged();
+  EXPECT_FALSE(broken.ok());
+  EXPECT_NE(broken.messages.find("missingFunction"), std::string::npos) << broken.messages;
+  // What the application does on a failed compile: nothing is reloaded, the red shader keeps running.
+  EXPECT_EQ(centre("window_reload_still_red"), glm::ivec3(255, 0, 0));
 }
 
 // A 0x0 framebuffer (what a minimised window reports on most platforms) creates no swapchain, acquires

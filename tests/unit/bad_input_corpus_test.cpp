@@ -226,7 +226,9 @@ TEST(BadTextures, TruncatedAndGarbledJpegNeverCrash) {
   for (const std::size_t length : {jpeg.size() / 2, jpeg.size() - 2}) {
     SCOPED_TRACE(length);
     const TextureOutcome outcome = loadWithTexture(directory, "cut_scan.jpg", prefix(jpeg, length));
-    if (!outcome.fallback) EXPECT_EQ(outcome.width, 16u);
+    if (!outcome.fallback) {
+      EXPECT_EQ(outcome.width, 16u);
+    }
   }
   for (const std::size_t every : {std::size_t{2}, std::size_t{11}, std::size_t{64}}) {
     SCOPED_TRACE(every);

@@ -97,6 +97,11 @@ TEST(TextureCache, RoundTripIsBitExact) {
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(cache.directory())) ++files;
   EXPECT_EQ(files, 1u);
+  // Larger than one read chunk (256 KiB), with a partial last chunk.
+  const Image large = patternImage(301, 300, 3);
+  ASSERT_TRUE(cache.write(keyFor("/a/large.png"), large));
+  ASSERT_EQ(cache.read(keyFor("/a/large.png"), loaded, &problem), TextureCacheLookup::Hit) << problem;
+  EXPECT_EQ(loaded.rgba8, large.rgba8);
 }
 
 TEST(TextureCache, AChangedSourceMakesTheEntryStale) {
