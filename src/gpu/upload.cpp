@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <cstdlib>
 
 #include "core/check.h"
 
@@ -195,7 +196,7 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
 }
 
 UniqueSampler createSampler(GpuContext& context, const SamplerDescription& description) {
-  const bool anisotropy = description.anisotropy && context.capabilities().samplerAnisotropy;
+  const bool anisotropy = description.anisotropy && context.capabilities().samplerAnisotropy && !std::getenv("PROBE_NO_ANISO");
   VkSamplerCreateInfo info{
       .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
       .magFilter = description.magFilter,

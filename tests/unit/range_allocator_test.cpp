@@ -28,7 +28,9 @@ void expectConsistent(const RangeAllocator& allocator, const std::vector<Range>&
   for (std::size_t index = 0; index < freeRanges.size(); ++index) {
     freeBytes += freeRanges[index].size;
     ASSERT_GT(freeRanges[index].size, 0u);
-    if (index > 0) ASSERT_LT(freeRanges[index - 1].offset + freeRanges[index - 1].size, freeRanges[index].offset);
+    if (index > 0) {
+      ASSERT_LT(freeRanges[index - 1].offset + freeRanges[index - 1].size, freeRanges[index].offset);
+    }
   }
   EXPECT_EQ(freeBytes + used, allocator.capacity());
 }
