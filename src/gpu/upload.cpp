@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <cstdlib>
 
 #include "core/check.h"
 
@@ -196,7 +195,10 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
 }
 
 UniqueSampler createSampler(GpuContext& context, const SamplerDescription& description) {
-  const bool anisotropy = description.anisotropy && context.capabilities().samplerAnisotropy && !std::getenv("PROBE_NO_ANISO");
+  // Not on lavapipe: its anisotropic filtering runs in software and makes textured renders many times slower;
+  // the tests that run there compare images, not filtering quality.
+  const bool anisotropy =
+      description.anisotropy && context.capabilities().samplerAnisotropy && !context.capabilities().isLavapipe;
   VkSamplerCreateInfo info{
       .sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
       .magFilter = description.magFilter,
