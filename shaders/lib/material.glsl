@@ -1,5 +1,12 @@
 // Material evaluation shared by the G-buffer, prepass (alpha mask) and forward passes: set 1 holds one
 // material's five textures (lavapipe has no descriptor indexing).
+//
+// Every material texture is sampled with explicit gradients (textureGrad). The gradients are taken once,
+// of the interpolated texture coordinates only, in uniform control flow before any discard
+// (materialCoordinates()), and the KHR_texture_transform is applied to them afterwards. Why: implicit
+// derivatives of a uv that went through the material table are wrong on lavapipe, whose helper
+// invocations read zeros from storage buffers (a 2x2 quad straddling a triangle edge then picks a tiny
+// mip: speckles and diagonal seams), and derivatives after a discard are undefined in Vulkan.
 #ifndef SALAMANDER_MATERIAL_GLSL
 #define SALAMANDER_MATERIAL_GLSL
 
@@ -12,15 +19,51 @@ layout(set = 1, binding = 2) uniform sampler2D normalTexture;
 layout(set = 1, binding = 3) uniform sampler2D occlusionTexture;
 layout(set = 1, binding = 4) uniform sampler2D emissiveTexture;
 
-// KHR_texture_transform + texCoord selection for slot `slot` (0 base colour .. 4 emissive).
-vec2 slotUv(MaterialData material, uint slot, vec2 uv0, vec2 uv1) {
-  TextureTransform transform = material.transforms[slot];
-  vec2 uv = transform.row0.w > 0.5 ? uv1 : uv0;
-  return vec2(dot(transform.row0.xyz, vec3(uv, 1.0)), dot(transform.row1.xyz, vec3(uv, 1.0)));
+// Both texture coordinate sets with their screen-space gradients.
+struct MaterialCoordinates {
+  vec2 uv[2];
+  vec2 ddx[2];
+  vec2 ddy[2];
+};
+
+// Must be called in uniform control flow (before any discard).
+MaterialCoordinates materialCoordinates(vec4 interpolatedUv) {
+  MaterialCoordinates coordinates;
+  coordinates.uv[0] = interpolatedUv.xy;
+  coordinates.uv[1] = interpolatedUv.zw;
+  coordinates.ddx[0] = dFdx(interpolatedUv.xy);
+  coordinates.ddx[1] = dFdx(interpolatedUv.zw);
+  coordinates.ddy[0] = dFdy(interpolatedUv.xy);
+  coordinates.ddy[1] = dFdy(interpolatedUv.zw);
+  return coordinates;
 }
 
-vec4 materialBaseColor(MaterialData material, vec2 uv0, vec2 uv1, vec4 vertexColor) {
-  return material.baseColorFactor * vertexColor * texture(baseColorTexture, slotUv(material, 0u, uv0, uv1));
+// The texture coordinate of slot `slot` (0 base colour .. 4 emissive) after KHR_texture_transform, and its
+// gradients (the transform's linear part applied to the set's gradients).
+struct SlotCoordinate {
+  vec2 uv;
+  vec2 ddx;
+  vec2 ddy;
+};
+
+SlotCoordinate slotCoordinate(MaterialData material, uint slot, MaterialCoordinates coordinates) {
+  TextureTransform transform = material.transforms[slot];
+  uint set = transform.row0.w > 0.5 ? 1u : 0u;
+  mat2 linear = mat2(transform.row0.x, transform.row1.x, transform.row0.y, transform.row1.y);
+  SlotCoordinate result;
+  result.uv = linear * coordinates.uv[set] + vec2(transform.row0.z, transform.row1.z);
+  result.ddx = linear * coordinates.ddx[set];
+  result.ddy = linear * coordinates.ddy[set];
+  return result;
+}
+
+vec4 sampleMaterialTexture(sampler2D image, MaterialData material, uint slot, MaterialCoordinates coordinates) {
+  SlotCoordinate coordinate = slotCoordinate(material, slot, coordinates);
+  return textureGrad(image, coordinate.uv, coordinate.ddx, coordinate.ddy);
+}
+
+vec4 materialBaseColor(MaterialData material, MaterialCoordinates coordinates, vec4 vertexColor) {
+  return material.baseColorFactor * vertexColor * sampleMaterialTexture(baseColorTexture, material, 0u, coordinates);
 }
 
 // Discards per glTF alphaMode MASK.

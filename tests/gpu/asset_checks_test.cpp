@@ -11,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <functional>
+#include <limits>
 #include <vector>
 #include <optional>
 #include <string>
@@ -110,7 +112,7 @@ TEST_F(AssetChecksTest, TextureCoordinateOriginIsTheImageTopLeft) {
   SKIP_WITHOUT_ASSET(path);
   auto scene = load(path);
   ASSERT_TRUE(scene);
-  const VkExtent2D extent{192, 192};
+  const VkExtent2D extent{320, 320};
   const renderer::CameraState camera = lookAt({0.0f, 0.0f, 3.2f}, {0.0f, 0.0f, 0.0f}, 45.0f);
   const ReadbackImage albedo = renderOnce(*scene, extent, camera, viewSettings(shared::kViewAlbedo), "uv_albedo");
   ASSERT_EQ(albedo.width, extent.width);
@@ -139,14 +141,17 @@ TEST_F(AssetChecksTest, TextureCoordinateOriginIsTheImageTopLeft) {
       }
       return glm::vec3(material.baseColorFactor) * sum / 9.0f;
     };
-    // Sample the quad's two triangles at barycentric grid points; compare with the three readings.
-    double error[3] = {0.0, 0.0, 0.0};  // as glTF says, V flipped, U flipped
+    // Sample the quad's two triangles at barycentric grid points. Where the texture as glTF reads it and a
+    // flipped reading differ (the labels, mostly), the render must be closer to the glTF reading.
     std::size_t samples = 0;
+    double error = 0.0;
+    std::size_t decided[2] = {0, 0};  // V flip, U flip: samples where the two readings differ
+    std::size_t won[2] = {0, 0};      // ... and the render is closer to the glTF reading
     for (std::uint32_t triangle = 0; triangle < primitive.indexCount / 3; ++triangle) {
       const std::uint32_t* corners = &scene->indices[primitive.firstIndex + triangle * 3];
       const scene::Vertex* vertex[3];
       for (int corner = 0; corner < 3; ++corner) vertex[corner] = &scene->vertices[primitive.vertexOffset + corners[corner]];
-      constexpr int kSteps = 14;
+      constexpr int kSteps = 60;
       for (int a = 1; a < kSteps; ++a) {
         for (int b = 1; a + b < kSteps; ++b) {
           const float wa = static_cast<float>(a) / kSteps;
@@ -157,19 +162,27 @@ TEST_F(AssetChecksTest, TextureCoordinateOriginIsTheImageTopLeft) {
                                glm::vec2(vertex[1]->uv0x, vertex[1]->uv0y) * wb +
                                glm::vec2(vertex[2]->uv0x, vertex[2]->uv0y) * wc;
           const glm::vec3 actual = sample(albedo, toPixel(camera, extent, glm::vec3(instance->world * glm::vec4(local, 1.0f))));
-          error[0] += meanAbsolute(actual - expected(uv));
-          error[1] += meanAbsolute(actual - expected({uv.x, 1.0f - uv.y}));
-          error[2] += meanAbsolute(actual - expected({1.0f - uv.x, uv.y}));
+          const glm::vec3 correct = expected(uv);
+          error += meanAbsolute(actual - correct);
           ++samples;
+          const glm::vec3 flips[2] = {expected({uv.x, 1.0f - uv.y}), expected({1.0f - uv.x, uv.y})};
+          for (int flip = 0; flip < 2; ++flip) {
+            if (meanAbsolute(flips[flip] - correct) < 0.15f) continue;
+            ++decided[flip];
+            won[flip] += meanAbsolute(actual - correct) < meanAbsolute(actual - flips[flip]) ? 1 : 0;
+          }
         }
       }
     }
-    ASSERT_GT(samples, 100u);
-    for (double& value : error) value /= static_cast<double>(samples);
-    std::printf("%s: mean error %.4f, with V flipped %.4f, with U flipped %.4f\n", nodeName, error[0], error[1], error[2]);
-    EXPECT_LT(error[0], 0.05) << "the albedo does not match the texture at the quad's UVs";
-    EXPECT_GT(error[1], 2.0 * error[0] + 0.01) << "a V flip would look the same: the check cannot tell";
-    EXPECT_GT(error[2], 2.0 * error[0] + 0.01) << "a U flip would look the same: the check cannot tell";
+    ASSERT_GT(samples, 1000u);
+    error /= static_cast<double>(samples);
+    std::printf("%s: mean error %.4f; closer to the glTF reading than to a V flip at %zu of %zu, a U flip %zu of %zu\n",
+                nodeName, error, won[0], decided[0], won[1], decided[1]);
+    EXPECT_LT(error, 0.03) << "the albedo does not match the texture at the quad's UVs";
+    for (int flip = 0; flip < 2; ++flip) {
+      ASSERT_GT(decided[flip], 20u) << "too few samples tell the readings apart";
+      EXPECT_GT(won[flip], decided[flip] * 8 / 10) << (flip == 0 ? "V" : "U") << " looks flipped";
+    }
   }
 }
 
@@ -209,29 +222,68 @@ ColourCentroids colourCentroids(const ReadbackImage& image, bool fromSrgb) {
   return result;
 }
 
-// The fraction of pixels that differ between two renders of the same view.
-double changedFraction(const ReadbackImage& a, const ReadbackImage& b) {
-  std::size_t changed = 0;
-  for (std::uint32_t y = 0; y < a.height; ++y) {
-    for (std::uint32_t x = 0; x < a.width; ++x) {
-      if (meanAbsolute(pixelLinear(a, x, y) - pixelLinear(b, x, y)) > 0.02f) ++changed;
+// Per arrow colour: how far (pixels) the centre of the colour's target lies off the line of the arrow of
+// that colour (the principal axis of its pixels). `targets` and `cube` are renders of the targets on the cube and of the bare cube
+// (their difference is the targets' footprint), `arrows` of the arrows without targets. Colours whose
+// target is (nearly) out of view are left out.
+std::vector<double> targetDistancesToArrows(const ReadbackImage& targets, const ReadbackImage& cube,
+                                            const ReadbackImage& arrows, const std::vector<glm::vec3>& colours) {
+  const auto matches = [](glm::vec3 pixel, glm::vec3 colour) { return meanAbsolute(pixel - colour) < 0.08f; };
+  std::vector<double> distances;
+  for (const glm::vec3& colour : colours) {
+    glm::dvec2 sum(0.0);
+    std::size_t count = 0;
+    std::vector<glm::dvec2> arrowPixels;
+    for (std::uint32_t y = 0; y < targets.height; ++y) {
+      for (std::uint32_t x = 0; x < targets.width; ++x) {
+        const glm::dvec2 centre(x + 0.5, y + 0.5);
+        const glm::vec3 target = pixelLinear(targets, x, y);
+        if (matches(target, colour) && meanAbsolute(target - pixelLinear(cube, x, y)) > 0.02f) {
+          sum += centre;
+          ++count;
+        }
+        if (matches(pixelLinear(arrows, x, y), colour)) arrowPixels.push_back(centre);
+      }
     }
+    if (count < 20 || arrowPixels.size() < 20) continue;
+    // The arrow's axis on screen: the principal direction of its pixels through their centre.
+    glm::dvec2 arrowCentre(0.0);
+    for (const glm::dvec2& pixel : arrowPixels) arrowCentre += pixel;
+    arrowCentre /= static_cast<double>(arrowPixels.size());
+    double xx = 0.0, xy = 0.0, yy = 0.0;
+    for (const glm::dvec2& pixel : arrowPixels) {
+      const glm::dvec2 offset = pixel - arrowCentre;
+      xx += offset.x * offset.x;
+      xy += offset.x * offset.y;
+      yy += offset.y * offset.y;
+    }
+    const double angle = 0.5 * std::atan2(2.0 * xy, xx - yy);
+    const glm::dvec2 axis(std::cos(angle), std::sin(angle));
+    const glm::dvec2 toTarget = sum / static_cast<double>(count) - arrowCentre;
+    const double nearest = std::abs(toTarget.x * axis.y - toTarget.y * axis.x);  // off the axis line
+    distances.push_back(nearest);
   }
-  return static_cast<double>(changed) / (a.width * a.height);
+  return distances;
 }
 
-// The README: "if each colored arrow points directly at a target of the same color, the test passes".
-// The targets sit where the arrow heads are, so with correct rotations removing the targets changes
-// (almost) nothing; a transposed rotation leaves them in plain view (OrientationTestFail.png).
-TEST_F(AssetChecksTest, OrientationArrowsHideTheirTargetsAndMatchTheScreenshot) {
+// The README: "if each colored arrow points directly at a target of the same color, the test passes". The
+// targets are baked in world space; with the node rotations right each arrow's tip pokes into its target,
+// with rotations transposed (the README's OrientationTestFail.png) the targets stand beside the arrows.
+TEST_F(AssetChecksTest, OrientationArrowsPointAtTheirTargetsAndMatchTheScreenshot) {
   const auto path = assetPath("OrientationTest/glTF/OrientationTest.gltf");
   const auto screenshotPath = assetPath("OrientationTest/screenshot/screenshot.png");
   SKIP_WITHOUT_ASSET(path);
   SKIP_WITHOUT_ASSET(screenshotPath);
   auto scene = load(path);
   ASSERT_TRUE(scene);
-  const auto isTarget = [](const std::string& name) { return name.rfind("Target", 0) == 0; };
-  const scene::CpuScene arrowsOnly = withoutNodes(*scene, isTarget);
+  const auto startsWith = [](const std::string& prefix) {
+    return [prefix](const std::string& name) { return name.rfind(prefix, 0) == 0; };
+  };
+  std::vector<glm::vec3> arrowColours;
+  for (const scene::Material& material : scene->materials) {
+    if (material.name.rfind("Mat", 0) == 0) arrowColours.emplace_back(material.baseColorFactor);
+  }
+  ASSERT_EQ(arrowColours.size(), 6u);
   // The failure the README shows: every arrow's rotation transposed (rotated the other way).
   scene::CpuScene transposed = *scene;
   for (scene::MeshInstance& instance : transposed.instances) {
@@ -241,31 +293,42 @@ TEST_F(AssetChecksTest, OrientationArrowsHideTheirTargetsAndMatchTheScreenshot) 
     rotation[3] = glm::vec4(translation, 1.0f);
     instance.world = rotation;
   }
-  const scene::CpuScene transposedArrowsOnly = withoutNodes(transposed, isTarget);
+  const scene::CpuScene targetsOnCube = withoutNodes(*scene, startsWith("Arrow"));
+  const scene::CpuScene bareCube = withoutNodes(targetsOnCube, startsWith("Target"));
 
-  const VkExtent2D extent{160, 160};
+  const VkExtent2D extent{320, 320};
   const float distance = scene->bounds.radius() / std::sin(glm::radians(22.5f));
   // Two opposite corner views see all six faces.
-  const renderer::CameraState front =
-      lookAt(scene->bounds.center() + glm::normalize(glm::vec3(1.0f, 0.75f, 1.25f)) * distance, scene->bounds.center(), 45.0f);
-  const renderer::CameraState back =
-      lookAt(scene->bounds.center() - glm::normalize(glm::vec3(1.0f, 0.75f, 1.25f)) * distance, scene->bounds.center(), 45.0f);
+  const glm::vec3 corner = glm::normalize(glm::vec3(1.0f, 0.75f, 1.25f));
+  const renderer::CameraState front = lookAt(scene->bounds.center() + corner * distance, scene->bounds.center(), 45.0f);
+  const renderer::CameraState back = lookAt(scene->bounds.center() - corner * distance, scene->bounds.center(), 45.0f);
   const renderer::RenderSettings albedo = viewSettings(shared::kViewAlbedo);
+  std::size_t arrowsSeen = 0;
   for (const auto& [camera, view] : {std::pair{front, "front"}, std::pair{back, "back"}}) {
     SCOPED_TRACE(view);
     const std::string suffix = std::string("_") + view;
-    const double correct = changedFraction(renderOnce(*scene, extent, camera, albedo, "orientation" + suffix),
-                                           renderOnce(arrowsOnly, extent, camera, albedo, "orientation_no_targets" + suffix));
-    const double broken =
-        changedFraction(renderOnce(transposed, extent, camera, albedo, "orientation_transposed" + suffix),
-                        renderOnce(transposedArrowsOnly, extent, camera, albedo, "orientation_transposed_no_targets" + suffix));
-    std::printf("%s: targets visible on %.3f%% of the pixels (transposed rotations: %.3f%%)\n", view, 100.0 * correct,
-                100.0 * broken);
-    EXPECT_LT(correct, 0.002) << "targets are visible: an arrow does not point at its target";
-    EXPECT_GT(broken, 4.0 * correct + 0.004) << "the check cannot see transposed rotations";
+    const ReadbackImage targets = renderOnce(targetsOnCube, extent, camera, albedo, "orientation_targets" + suffix);
+    const ReadbackImage cube = renderOnce(bareCube, extent, camera, albedo, "orientation_cube" + suffix);
+    const auto distances = [&](const scene::CpuScene& withArrows, const std::string& name) {
+      const ReadbackImage arrows =
+          renderOnce(withoutNodes(withArrows, startsWith("Target")), extent, camera, albedo, name + suffix);
+      return targetDistancesToArrows(targets, cube, arrows, arrowColours);
+    };
+    const std::vector<double> correct = distances(*scene, "orientation_arrows");
+    const std::vector<double> broken = distances(transposed, "orientation_transposed_arrows");
+    ASSERT_EQ(correct.size(), 3u) << "each corner view shows three arrows with their targets";
+    ASSERT_EQ(broken.size(), correct.size());
+    for (std::size_t arrow = 0; arrow < correct.size(); ++arrow) {
+      std::printf("%s arrow %zu: target centre %.1f px off the arrow's line (transposed rotations: %.1f px)\n", view,
+                  arrow, correct[arrow], broken[arrow]);
+      EXPECT_LT(correct[arrow], 2.5) << "an arrow does not point at its target";
+      EXPECT_GT(broken[arrow], correct[arrow] + 3.0) << "the check cannot see transposed rotations";
+    }
+    arrowsSeen += correct.size();
   }
+  EXPECT_EQ(arrowsSeen, 6u);
 
-  // Against the screenshot (from the +X+Y+Z corner): the red (X), green (Y) and blue (Z) arrows sit in
+// Against the screenshot (from the +X+Y+Z corner): the red (X), green (Y) and blue (Z) arrows sit in
   // the same parts of the image, on the right, top and left faces.
   auto screenshot = output::readPng(screenshotPath);
   ASSERT_TRUE(screenshot.ok()) << screenshot.error().message;
@@ -347,14 +410,16 @@ TEST_F(AssetChecksTest, AlphaModesCutOffAndBlendAsTheReadmeSays) {
       const float v = (114.0f + t * (906.0f - 114.0f)) / 1024.0f;
       const float alpha = alphaAt(v);
       const float row = toPixel(camera, extent, {centerX, worldY(v), 0.0f}).y;
-      // The ramp spans x -0.25..0.5 around the panel's centre (u 0.27..0.65); the labels are left of it.
-      const float left = toPixel(camera, extent, {centerX - 0.2f, 0.0f, 0.0f}).x;
-      const float right = toPixel(camera, extent, {centerX + 0.45f, 0.0f, 0.0f}).x;
+      // The ramp spans x -0.25..0.5 around the panel's centre (u 0.27..0.65), the labels left of it;
+      // keep a few pixels off its black frame, which minification blurs into the ramp.
+      const float left = toPixel(camera, extent, {centerX - 0.15f, 0.0f, 0.0f}).x;
+      const float right = toPixel(camera, extent, {centerX + 0.35f, 0.0f, 0.0f}).x;
       double toWall = 0.0;
       double opaqueToWall = 0.0;
       for (float x = left; x <= right; x += 1.0f) {
         const glm::vec3 behind = sample(wall, {x, row});
         toWall += meanAbsolute(sample(model, {x, row}) - behind);
+
         opaqueToWall += meanAbsolute(sample(opaque, {x, row}) - behind);
       }
       const double columns = std::floor(right - left) + 1.0;
@@ -438,17 +503,23 @@ TangentVerdict judgeTangents(const TangentModel& model, const ReadbackImage& nor
       verdict.litCorrectly += litFromTheSunsSides(real) ? 1 : 0;
       for (const float mappedX : column.mappedX) {
         const glm::vec2 mapped = bumpCenter(normals, toPixel(camera, extent, {mappedX, rowY, 0.0f}), 0.1f * pixelsPerUnit);
-        float worstCosine = 1.0f;
+        // The direction each normal leans (its image-plane part) is what decides which side of a bump
+        // is lit; compare it around the bump. A flipped Y turns it by 180 degrees above and below the
+        // centre and 90 on the diagonals: 90 on average.
+        float meanTurn = 0.0f;
         for (int direction = 0; direction < 8; ++direction) {
           const float angle = glm::radians(45.0f * direction);
           const glm::vec2 offset = radius * glm::vec2(std::cos(angle), std::sin(angle));
-          const glm::vec3 a = glm::normalize(sample(normals, real + offset) * 2.0f - 1.0f);
-          const glm::vec3 b = glm::normalize(sample(normals, mapped + offset) * 2.0f - 1.0f);
-          worstCosine = std::min(worstCosine, glm::dot(a, b));
+          const glm::vec3 a = sample(normals, real + offset) * 2.0f - 1.0f;
+          const glm::vec3 b = sample(normals, mapped + offset) * 2.0f - 1.0f;
+          float turn = std::abs(std::atan2(a.y, a.x) - std::atan2(b.y, b.x));
+          if (turn > 3.14159265f) turn = 2.0f * 3.14159265f - turn;
+          meanTurn += glm::degrees(turn) / 8.0f;
         }
+        if (std::getenv("SALAMANDER_DEBUG_TANGENT")) std::printf("row %.1f real %.3f mapped %.3f mean turn %.1f deg\n", rowY, column.realX, mappedX, meanTurn);
         ++verdict.mappedCells;
         ++verdict.cells;
-        verdict.matching += worstCosine > std::cos(glm::radians(25.0f)) ? 1 : 0;
+        verdict.matching += meanTurn < 30.0f ? 1 : 0;
         verdict.litCorrectly += litFromTheSunsSides(mapped) ? 1 : 0;
       }
     }

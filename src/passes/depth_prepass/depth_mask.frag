@@ -11,5 +11,5 @@ layout(location = 4) in vec4 inColor;
 
 void main() {
   MaterialData material = materials[draw.materialIndex];
-  applyAlphaMask(material, materialBaseColor(material, inUv.xy, inUv.zw, inColor).a);
+  applyAlphaMask(material, materialBaseColor(material, materialCoordinates(inUv), inColor).a);
 }

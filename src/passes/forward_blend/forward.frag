@@ -16,21 +16,20 @@ layout(location = 0) out vec4 outColor;
 
 void main() {
   MaterialData material = materials[draw.materialIndex];
-  vec2 uv0 = inUv.xy;
-  vec2 uv1 = inUv.zw;
-  vec4 baseColor = materialBaseColor(material, uv0, uv1, inColor);
+  MaterialCoordinates coordinates = materialCoordinates(inUv);
+  vec4 baseColor = materialBaseColor(material, coordinates, inColor);
   vec3 normal = normalize(inNormal);
   if ((material.textureFlags & kHasNormalTexture) != 0u && dot(inTangent.xyz, inTangent.xyz) > 1e-8) {
     vec3 tangent = normalize(inTangent.xyz - normal * dot(normal, inTangent.xyz));
     mat3 tbn = mat3(tangent, cross(normal, tangent) * (inTangent.w < 0.0 ? -1.0 : 1.0), normal);
     if (!gl_FrontFacing) tbn = -tbn;
-    vec3 tangentNormal = texture(normalTexture, slotUv(material, 2u, uv0, uv1)).xyz * 2.0 - 1.0;
+    vec3 tangentNormal = sampleMaterialTexture(normalTexture, material, 2u, coordinates).xyz * 2.0 - 1.0;
     tangentNormal.xy *= material.normalScale;
     normal = normalize(tbn * tangentNormal);
   } else if (!gl_FrontFacing) {
     normal = -normal;
   }
-  vec4 metallicRoughness = texture(metallicRoughnessTexture, slotUv(material, 1u, uv0, uv1));
+  vec4 metallicRoughness = sampleMaterialTexture(metallicRoughnessTexture, material, 1u, coordinates);
   Surface surface;
   surface.position = inWorldPosition;
   surface.normal = normal;
@@ -39,10 +38,10 @@ void main() {
   surface.metallic = clamp(material.metallicFactor * metallicRoughness.b, 0.0, 1.0);
   surface.occlusion = 1.0;
   if ((material.textureFlags & kHasOcclusionTexture) != 0u) {
-    float sampled = texture(occlusionTexture, slotUv(material, 3u, uv0, uv1)).r;
+    float sampled = sampleMaterialTexture(occlusionTexture, material, 3u, coordinates).r;
     surface.occlusion = 1.0 + material.occlusionStrength * (sampled - 1.0);
   }
-  surface.emissive = material.emissiveFactor * texture(emissiveTexture, slotUv(material, 4u, uv0, uv1)).rgb;
+  surface.emissive = material.emissiveFactor * sampleMaterialTexture(emissiveTexture, material, 4u, coordinates).rgb;
   vec3 v = normalize(frame.cameraPosition.xyz - surface.position);
   vec3 color = frame.debugView == kViewFinal ? shadeSurface(surface, v, 0u, frame.lightCount) : baseColor.rgb;
   outColor = vec4(color, baseColor.a);

@@ -24,7 +24,7 @@ layout(location = 3) out vec3 outEmissive;
 // only directions matter). glTF's bitangent points towards decreasing v (the image's up), so the
 // handedness is the sign that turns cross(n, T) into -V; it comes out -1 for mirrored uvs, as MikkTSpace's
 // would. Degenerate uvs (no derivative) get an arbitrary frame around the normal. The derivatives are
-// taken by the caller in uniform control flow.
+// taken by the caller in uniform control flow (uv gradients already through the texture transform).
 mat3 derivativeFrame(vec3 normal, vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) {
   float orientation = sign(duvdx.x * duvdy.y - duvdx.y * duvdy.x);
   vec3 alongU = (dpdx * duvdy.y - dpdy * duvdx.y) * orientation;
@@ -40,22 +40,18 @@ mat3 derivativeFrame(vec3 normal, vec3 dpdx, vec3 dpdy, vec2 duvdx, vec2 duvdy) 
 
 void main() {
   MaterialData material = materials[draw.materialIndex];
-  vec2 uv0 = inUv.xy;
-  vec2 uv1 = inUv.zw;
-  // Derivatives for the tangent-less normal-map frame, in uniform control flow (before any discard) and of
-  // the interpolants only: helper invocations may not load the material (lavapipe returns zeros there),
-  // so the texture transform is applied to the derivatives afterwards instead.
+  // Gradients in uniform control flow, before any discard (see lib/material.glsl).
+  MaterialCoordinates coordinates = materialCoordinates(inUv);
   vec3 dpdx = dFdx(inWorldPosition);
   vec3 dpdy = dFdy(inWorldPosition);
-  vec4 duv0 = vec4(dFdx(uv0), dFdy(uv0));
-  vec4 duv1 = vec4(dFdx(uv1), dFdy(uv1));
-  vec4 baseColor = materialBaseColor(material, uv0, uv1, inColor);
+  vec4 baseColor = materialBaseColor(material, coordinates, inColor);
   applyAlphaMask(material, baseColor.a);
 
   vec3 normal = normalize(inNormal);
   if ((material.textureFlags & kHasNormalTexture) != 0u) {
-    vec2 normalUv = slotUv(material, 2u, uv0, uv1);
-    vec3 tangentNormal = texture(normalTexture, normalUv).xyz * 2.0 - 1.0;
+    SlotCoordinate normalCoordinate = slotCoordinate(material, 2u, coordinates);
+    vec3 tangentNormal =
+        textureGrad(normalTexture, normalCoordinate.uv, normalCoordinate.ddx, normalCoordinate.ddy).xyz * 2.0 - 1.0;
     tangentNormal.xy *= material.normalScale;
     mat3 tbn;
     if (dot(inTangent.xyz, inTangent.xyz) > 1e-8) {
@@ -63,10 +59,7 @@ void main() {
       float handedness = inTangent.w < 0.0 ? -1.0 : 1.0;
       tbn = mat3(tangent, cross(normal, tangent) * handedness, normal);
     } else {
-      TextureTransform transform = material.transforms[2];
-      mat2 linear = mat2(transform.row0.x, transform.row1.x, transform.row0.y, transform.row1.y);
-      vec4 duv = transform.row0.w > 0.5 ? duv1 : duv0;
-      tbn = derivativeFrame(normal, dpdx, dpdy, linear * duv.xy, linear * duv.zw);
+      tbn = derivativeFrame(normal, dpdx, dpdy, normalCoordinate.ddx, normalCoordinate.ddy);
     }
     // Double-sided back faces flip the whole frame (as the Khronos Sample Viewer does).
     if (!gl_FrontFacing) tbn = -tbn;
@@ -75,15 +68,15 @@ void main() {
     normal = -normal;  // glTF 3.9.4: the back face of a double-sided surface shows the flipped normal
   }
 
-  vec4 metallicRoughness = texture(metallicRoughnessTexture, slotUv(material, 1u, uv0, uv1));
+  vec4 metallicRoughness = sampleMaterialTexture(metallicRoughnessTexture, material, 1u, coordinates);
   float roughness = clamp(material.roughnessFactor * metallicRoughness.g, 0.0, 1.0);
   float metallic = clamp(material.metallicFactor * metallicRoughness.b, 0.0, 1.0);
   float occlusion = 1.0;
   if ((material.textureFlags & kHasOcclusionTexture) != 0u) {
-    float sampled = texture(occlusionTexture, slotUv(material, 3u, uv0, uv1)).r;
+    float sampled = sampleMaterialTexture(occlusionTexture, material, 3u, coordinates).r;
     occlusion = 1.0 + material.occlusionStrength * (sampled - 1.0);
   }
-  vec3 emissive = material.emissiveFactor * texture(emissiveTexture, slotUv(material, 4u, uv0, uv1)).rgb;
+  vec3 emissive = material.emissiveFactor * sampleMaterialTexture(emissiveTexture, material, 4u, coordinates).rgb;
 
   outAlbedo = vec4(baseColor.rgb, occlusion);
   outNormal = vec4(encodeNormal(normal), 1.0);
