@@ -2,6 +2,9 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "app/options.h"
 
@@ -20,19 +23,25 @@ bool parseSize(const std::string& text, std::uint32_t& width, std::uint32_t& hei
   return true;
 }
 
+// "azimuth,elevation,lux" or "azimuth,elevation,lux,r,g,b" (linear colour, each 0..1).
 bool parseSun(const std::string& text, renderer::SunSettings& sun) {
-  float values[3];
-  char comma1 = 0, comma2 = 0;
+  std::vector<float> values;
   std::istringstream stream(text);
-  if (!(stream >> values[0] >> comma1 >> values[1] >> comma2 >> values[2]) || comma1 != ',' || comma2 != ',' ||
-      !stream.eof()) {
-    return false;
+  for (std::string field; std::getline(stream, field, ',');) {
+    std::istringstream number(field);
+    float value = 0.0f;
+    if (!(number >> value) || !(number >> std::ws).eof() || !std::isfinite(value)) return false;
+    values.push_back(value);
   }
-  for (float value : values) {
-    if (!std::isfinite(value)) return false;
-  }
+  if (values.size() != 3 && values.size() != 6) return false;
   if (values[1] < -90.0f || values[1] > 90.0f || values[2] < 0.0f) return false;
-  sun = {.enabled = true, .azimuthDegrees = values[0], .elevationDegrees = values[1], .illuminanceLux = values[2]};
+  glm::vec3 color(1.0f);
+  if (values.size() == 6) {
+    color = glm::vec3(values[3], values[4], values[5]);
+    if (glm::any(glm::lessThan(color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(color, glm::vec3(1.0f)))) return false;
+  }
+  sun = {.enabled = true, .azimuthDegrees = values[0], .elevationDegrees = values[1], .illuminanceLux = values[2],
+         .color = color};
   return true;
 }
 
@@ -77,7 +86,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--tonemap", tonemap, "tone mapper: " + renderer::allTonemapperNames());
     command.add_option("--exposure", options.settings.exposureEv, "exposure compensation in EV (output *= 2^EV)")
         ->each([&](const std::string&) { options.exposureGiven = true; });
-    command.add_option("--sun", sun, "\"azimuth,elevation,lux\" in degrees and lux, or off");
+    command.add_option("--sun", sun, "\"azimuth,elevation,lux[,r,g,b]\" in degrees, lux and linear colour, or off");
     command.add_option("--env-rotation", options.settings.environmentRotationDegrees,
                        "environment rotation in degrees about +Y, the Khronos Sample Viewer's convention (default 90)");
     command.add_option("--ibl-intensity", options.settings.iblIntensity, "scale of image-based lighting (default 1)");
@@ -86,6 +95,17 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_flag("!--no-multiscatter", options.settings.multiScatter, "disable multi-scatter energy compensation");
     command.add_flag("--gamma-output", options.settings.gammaOutput,
                      "encode the output with plain gamma 2.2 like the Khronos Sample Viewer (instead of sRGB)");
+    command.add_option_function<std::string>(
+        "--normal-encoding",
+        [&options](const std::string& value) { options.settings.octahedralNormals = value == "octahedral"; },
+        "G-buffer normal encoding: octahedral (16 bits a coordinate, default) or seed (n*0.5+0.5, 8 bits)")
+        ->check(CLI::IsMember({"octahedral", "seed"}));
+    command.add_flag("--sample-viewer-background", options.settings.sampleViewerBackground,
+                     "draw the background with the Khronos Sample Viewer's projection (its eye sits 0.1 behind the "
+                     "cube centre: a ~10% wider background), for side-by-side comparisons");
+    command.add_flag("--sample-viewer", options.sampleViewer,
+                     "the Khronos Sample Viewer's conventions: --gamma-output --sample-viewer-background --sun off, and "
+                     "its texture filtering (linear minification on mipmapped samplers; see docs/FIDELITY.md)");
     command.add_option("--shadow-resolution", options.shadowResolution, "shadow cascade size in texels (default 2048)");
     command.add_option("--env-size", options.environmentSize, "environment cube face size for the IBL bake");
     // Hidden (empty group): forces GPU memory exhaustion for the reliability tests.
@@ -135,8 +155,14 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     options.sunOff = true;
   } else if (!sun.empty()) {
     renderer::SunSettings parsed;
-    if (!parseSun(sun, parsed)) return fail("--sun " + sun + ": expected \"azimuth,elevation,lux\" (elevation -90..90, lux >= 0) or off");
+    if (!parseSun(sun, parsed)) return fail("--sun " + sun + ": expected \"azimuth,elevation,lux\" or \"azimuth,elevation,lux,r,g,b\" (elevation -90..90, lux >= 0, colour 0..1) or off");
     options.sun = parsed;
+  }
+  if (options.sampleViewer) {
+    if (options.sun) return fail("--sample-viewer turns the sun off: drop --sun " + sun);
+    options.sunOff = true;
+    options.settings.gammaOutput = true;
+    options.settings.sampleViewerBackground = true;
   }
   if (vsync != "on" && vsync != "off") return fail("--vsync " + vsync + ": expected on or off");
   options.vsync = vsync == "on";

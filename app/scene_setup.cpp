@@ -46,7 +46,7 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
   loaded->times.sceneDecodeMs = loaded->cpu.timings.decodeMs;
   loaded->times.sceneProcessMs = loaded->cpu.timings.processMs;
 
-  auto gpu = upload::GpuScene::upload(context, loaded->cpu);
+  auto gpu = upload::GpuScene::upload(context, loaded->cpu, {.sampleViewerFiltering = options.sampleViewer});
   if (!gpu) return gpu.error();
   loaded->gpu = std::move(gpu).value();
   loaded->times.uploadMs = loaded->gpu.timings.uploadMs;
@@ -75,6 +75,7 @@ renderer::RenderSettings initialSettings(const Options& options, const LoadedSce
       settings.sun.azimuthDegrees = glm::degrees(std::atan2(towards.x, towards.z));
       settings.sun.elevationDegrees = glm::degrees(std::asin(std::clamp(towards.y, -1.0f, 1.0f)));
       settings.sun.illuminanceLux = light.intensity;
+      settings.sun.color = light.color;
       break;
     }
   }

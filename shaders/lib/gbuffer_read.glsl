@@ -20,7 +20,7 @@ bool readSurface(ivec2 pixel, out Surface surface, out float depth) {
   vec4 albedo = texelFetch(gbufferAlbedo, pixel, 0);
   vec2 parameters = texelFetch(gbufferParameters, pixel, 0).rg;
   surface.position = reconstructWorldPosition(uv, depth, frame.inverseViewProjection);
-  surface.normal = decodeNormal(texelFetch(gbufferNormal, pixel, 0).xyz);
+  surface.normal = decodeNormal(texelFetch(gbufferNormal, pixel, 0), (frame.flags & kFlagOctahedralNormals) != 0u);
   surface.baseColor = albedo.rgb;
   surface.occlusion = albedo.a;
   surface.roughness = parameters.r;

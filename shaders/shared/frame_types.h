@@ -37,6 +37,8 @@ SHARED_CONST(uint, kFlagImageBasedLighting, 2u);
 SHARED_CONST(uint, kFlagMultiScatter, 4u);
 SHARED_CONST(uint, kFlagSun, 8u);
 SHARED_CONST(uint, kFlagGammaOutput, 16u);  // encode with pow(1/2.2) into a UNORM target (Sample Viewer)
+SHARED_CONST(uint, kFlagSampleViewerBackground, 32u);  // the Sample Viewer's background projection (skybox)
+SHARED_CONST(uint, kFlagOctahedralNormals, 64u);  // G-buffer normal encoding (lib/packing.glsl)
 
 struct FrameUniforms {
   mat4 view;

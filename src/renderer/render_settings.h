@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include <glm/vec3.hpp>
+
 #include "shared/frame_types.h"
 
 namespace salamander::renderer {
@@ -15,6 +17,7 @@ struct SunSettings {
   float azimuthDegrees = 35.0f;    // from +Z towards +X, around +Y
   float elevationDegrees = 40.0f;  // above the horizon
   float illuminanceLux = 8.0f;
+  glm::vec3 color{1.0f};  // linear RGB, multiplied by illuminanceLux
 };
 
 struct RenderSettings {
@@ -28,6 +31,13 @@ struct RenderSettings {
   bool multiScatter = true;
   float environmentRotationDegrees = 90.0f;  // the Khronos Sample Viewer's convention and default
   bool gammaOutput = false;  // Sample Viewer output: pow(x, 1/2.2) into a UNORM target instead of sRGB
+  // The Sample Viewer draws its background cube with the eye 0.1 cube half-sizes behind the cube's centre
+  // (cubemap.vert sets the view-projection's translation column to (0,0,0,0.1)): a ~10% wider-looking
+  // background. On: Salamander reproduces that for comparisons; off: the exact view ray (the default).
+  bool sampleViewerBackground = false;
+  // G-buffer normals: octahedral with 16 bits a coordinate (default) or the seed's n * 0.5 + 0.5 in 8 bits
+  // a component (lib/packing.glsl).
+  bool octahedralNormals = true;
   LightingPath lighting = LightingPath::Compute;
   float shadowDistance = 0.0f;  // 0: fit to the scene
 };

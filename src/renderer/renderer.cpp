@@ -207,7 +207,7 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
   u.sunDirection = glm::vec4(towardsSun, settings.sun.illuminanceLux);
   // w: cascade 0's texel size, informational only; the shader derives each cascade's exact texel size from
   // its matrix (lighting.glsl cascadeTexelWorldSize): cascades do not grow by a fixed 2x.
-  u.sunColor = glm::vec4(1.0f, 1.0f, 1.0f, cascades.texelWorldSize[0]);
+  u.sunColor = glm::vec4(settings.sun.color, cascades.texelWorldSize[0]);
   u.viewport = glm::vec4(static_cast<float>(extent.width), static_cast<float>(extent.height),
                          1.0f / static_cast<float>(extent.width), 1.0f / static_cast<float>(extent.height));
   u.environment = glm::vec4(settings.iblIntensity, static_cast<float>(environment_.prefilteredMips),
@@ -219,7 +219,9 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
   u.flags = (settings.shadows && settings.sun.enabled ? shared::kFlagShadows : 0u) |
             (settings.imageBasedLighting ? shared::kFlagImageBasedLighting : 0u) |
             (settings.multiScatter ? shared::kFlagMultiScatter : 0u) | (settings.sun.enabled ? shared::kFlagSun : 0u) |
-            (settings.gammaOutput ? shared::kFlagGammaOutput : 0u);
+            (settings.gammaOutput ? shared::kFlagGammaOutput : 0u) |
+            (settings.sampleViewerBackground ? shared::kFlagSampleViewerBackground : 0u) |
+            (settings.octahedralNormals ? shared::kFlagOctahedralNormals : 0u);
 
   FrameSlot& frameSlot = slots_[slot];
   std::memcpy(frameSlot.uniforms.mapped(), &u, sizeof(u));

@@ -63,7 +63,7 @@ std::span<const std::uint8_t> bytesOf(const std::vector<T>& values) {
 
 }  // namespace
 
-Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScene& cpu) {
+Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScene& cpu, const UploadOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   GpuScene gpuScene;
   gpu::Uploader uploader(context);
@@ -133,15 +133,18 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
   gpuScene.samplers.push_back(gpu::createSampler(context, {.anisotropy = true, .name = "default material sampler"}));
   for (std::size_t index = 0; index < cpu.samplers.size(); ++index) {
     const scene::Sampler& sampler = cpu.samplers[index];
+    const bool minifyLinearly = sampler.minFilter == scene::Filter::Linear ||
+                                (options.sampleViewerFiltering && sampler.useMipmaps &&
+                                 sampler.mipmapFilter == scene::Filter::Linear && sampler.magFilter == scene::Filter::Linear);
     gpuScene.samplers.push_back(gpu::createSampler(
         context, {.magFilter = toVulkan(sampler.magFilter),
-                  .minFilter = toVulkan(sampler.minFilter),
+                  .minFilter = minifyLinearly ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
                   .mipmapMode = sampler.mipmapFilter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST
                                                                                : VK_SAMPLER_MIPMAP_MODE_LINEAR,
                   .addressU = toVulkan(sampler.wrapS),
                   .addressV = toVulkan(sampler.wrapT),
                   .maxLod = sampler.useMipmaps ? VK_LOD_CLAMP_NONE : 0.0f,
-                  .anisotropy = sampler.useMipmaps && sampler.minFilter == scene::Filter::Linear,
+                  .anisotropy = sampler.useMipmaps && minifyLinearly,
                   .name = "sampler " + std::to_string(index)}));
   }
 

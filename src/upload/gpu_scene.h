@@ -41,9 +41,18 @@ struct GpuSceneStatistics {
   std::uint64_t uploadedBytes = 0;
 };
 
+struct UploadOptions {
+  // The Khronos Sample Viewer enables anisotropic filtering on every mipmapped sampler whose magFilter is
+  // not NEAREST, and its WebGL implementations then filter minification linearly even where the file asks
+  // for NEAREST_MIPMAP_LINEAR. Off (the default): the file's minFilter is honoured, as glTF specifies. On:
+  // such samplers minify linearly, for comparisons with the viewer (docs/FIDELITY.md).
+  bool sampleViewerFiltering = false;
+};
+
 class GpuScene {
  public:
-  static Result<GpuScene> upload(gpu::GpuContext& context, const scene::CpuScene& scene);
+  static Result<GpuScene> upload(gpu::GpuContext& context, const scene::CpuScene& scene,
+                                 const UploadOptions& options = {});
 
   gpu::Buffer vertices;
   gpu::Buffer indices;

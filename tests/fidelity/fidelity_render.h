@@ -16,8 +16,8 @@
 
 namespace salamander::fidelity {
 
-// The settings a reference view calls for. `sampleViewerConventions` turns off what Salamander does
-// differently on purpose (see docs/FIDELITY.md); the suite's pass bar is measured with it on.
+// The settings a reference view calls for (what `salamander --sample-viewer` sets, plus the view's tone
+// mapper, exposure and environment rotation).
 inline renderer::RenderSettings referenceSettings(const ReferenceView& view, std::uint32_t tonemapper) {
   renderer::RenderSettings settings;
   settings.tonemapper = tonemapper;
@@ -28,7 +28,7 @@ inline renderer::RenderSettings referenceSettings(const ReferenceView& view, std
   settings.iblIntensity = 1.0f;
   settings.environmentRotationDegrees = view.environmentRotationDegrees;
   settings.gammaOutput = true;
-  if (std::getenv("FIDELITY_FRAGMENT")) settings.lighting = renderer::LightingPath::Fragment;
+  settings.sampleViewerBackground = true;
   return settings;
 }
 
@@ -47,7 +47,7 @@ class ModelRenderer {
     std::unique_ptr<ModelRenderer> renderer(new ModelRenderer);
     auto cpu = scene::loadGltf(model);
     if (!cpu) return cpu.error();
-    auto gpuScene = upload::GpuScene::upload(context, *cpu);
+    auto gpuScene = upload::GpuScene::upload(context, *cpu, {.sampleViewerFiltering = true});
     if (!gpuScene) return gpuScene.error();
     renderer->scene_ = std::make_unique<upload::GpuScene>(std::move(gpuScene).value());
     // The sun is off: the shadow map is never rendered, so keep it minimal.

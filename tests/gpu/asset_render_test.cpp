@@ -90,7 +90,7 @@ const std::vector<AssetCase>& assetCases() {
       {"glTF-Asset-Generator/Positive/Mesh_Primitives/Mesh_Primitives_00.gltf", Framing::Manifest, kGeneratorEye, 0.5f},
       {"glTF-Asset-Generator/Positive/Mesh_PrimitivesUV/Mesh_PrimitivesUV_01.gltf", Framing::Manifest, kGeneratorEye, 0.5f},
       {"glTF-Asset-Generator/Positive/Material/Material_07.gltf", Framing::Manifest, kGeneratorEye, 0.5f},
-      {"glTF-Asset-Generator/Positive/Material_AlphaMask/Material_AlphaMask_03.gltf", Framing::Manifest, kGeneratorEye,
+      {"glTF-Asset-Generator/Positive/Material_AlphaMask/Material_AlphaMask_01.gltf", Framing::Manifest, kGeneratorEye,
        0.1f},
       {"glTF-Asset-Generator/Positive/Material_AlphaBlend/Material_AlphaBlend_02.gltf", Framing::Manifest, kGeneratorEye,
        0.1f},
@@ -234,28 +234,78 @@ renderer::CameraState frontCamera(glm::vec3 eye, float yfovDegrees) {
 }
 
 // "The basic emissive color of all the cubes is [0.1, 0.5, 0.9] ... each subsequent cube doubles the
-// strength (2x, 4x, 8x, and 16x)": the emissive view (linear, before tone mapping) must say so.
+// strength (2x, 4x, 8x, and 16x)". Read in the final HDR image (the output is clamped to [0, 1], so at
+// -5 EV), with no sun and no IBL: the black, non-metallic cubes then show their emission alone. The
+// emissive G-buffer is B10G11R11 (5-6 mantissa bits), hence 4%.
 TEST_F(AssetValueTest, EmissiveStrengthDoublesFromCubeToCube) {
   const auto path = assetPath("EmissiveStrengthTest/glTF/EmissiveStrengthTest.gltf");
   SKIP_WITHOUT_ASSET(path);
   auto scene = scene::loadGltf(path);
   ASSERT_TRUE(scene.ok()) << scene.error().message;
   const renderer::CameraState camera = frontCamera({0.0f, 0.0f, 14.0f}, 30.0f);
-  const output::ReadbackImage emissive = render(*scene, {256, 96}, camera, shared::kViewEmissive, "emissive_strength");
-  ASSERT_EQ(emissive.width, 256u);
+  TestRender prepared = prepareRender(context(), *scene, scene::makeProceduralSky(glm::vec3(0.0f, 1.0f, 0.0f)), {256, 96});
+  ASSERT_TRUE(prepared.session);
+  renderer::RenderSettings settings = linearSettings();
+  settings.exposureEv = -5.0f;
+  settings.sun.enabled = false;
+  settings.imageBasedLighting = false;
+  const output::ReadbackImage image = prepared.session->render(1, camera, settings);
+  saveForInspection(image, "value_emissive_strength");
+  ASSERT_EQ(image.width, 256u);
   std::size_t cubes = 0;
   for (const scene::MeshInstance& instance : scene->instances) {
     const std::string& name = scene->nodes.at(static_cast<std::size_t>(instance.node)).name;
     if (name.rfind("Cube", 0) != 0) continue;
     const float strength = std::stof(name.substr(4));  // Cube1 .. Cube16
     const glm::vec3 expected = glm::vec3(0.1f, 0.5f, 0.9f) * strength;
-    const glm::vec3 actual = valueAt(emissive, camera, glm::vec3(instance.world[3]) + glm::vec3(0.0f, 0.0f, 0.5f));
+    const glm::vec3 actual = valueAt(image, camera, glm::vec3(instance.world[3]) + glm::vec3(0.0f, 0.0f, 0.5f)) * 32.0f;
     for (int channel = 0; channel < 3; ++channel) {
-      EXPECT_NEAR(actual[channel], expected[channel], 0.02f * expected[channel] + 1e-3f) << name << " channel " << channel;
+      EXPECT_NEAR(actual[channel], expected[channel], 0.04f * expected[channel] + 0.01f) << name << " channel " << channel;
     }
     ++cubes;
   }
   EXPECT_EQ(cubes, 5u);
+}
+
+// glTF-Asset-Generator Material_AlphaMask: the same alpha texture under cutoffs 0, 0.4, 0.5 (default),
+// 0.7 and 1.1, and with a 0.7 alpha factor under 0.4 and 0.6. The part of the quad that stays must be the
+// part of the texture whose alpha * factor reaches the cutoff (1.1: nothing).
+TEST_F(AssetValueTest, AlphaMaskKeepsTheTexelsAtOrAboveTheCutoff) {
+  const auto folder = assetPath("glTF-Asset-Generator/Positive/Material_AlphaMask");
+  SKIP_WITHOUT_ASSET(folder);
+  for (const char* number : {"00", "01", "02", "03", "04", "05", "06"}) {
+    SCOPED_TRACE(number);
+    auto scene = scene::loadGltf(folder / (std::string("Material_AlphaMask_") + number + ".gltf"));
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    const scene::Material& material = scene->materials.at(0);
+    const scene::Image& image = scene->images.at(
+        static_cast<std::size_t>(scene->textures.at(static_cast<std::size_t>(material.baseColor.texture)).image));
+    std::size_t kept = 0;
+    for (std::size_t texel = 0; texel < std::size_t{image.width} * image.height; ++texel) {
+      kept += image.rgba8[texel * 4 + 3] / 255.0f * material.baseColorFactor.a >= material.alphaCutoff ? 1 : 0;
+    }
+    const double expected = static_cast<double>(kept) / (std::size_t{image.width} * image.height);
+    renderer::CameraState camera;
+    camera.eye = {0.0f, 0.0f, 1.3f};
+    camera.yfov = 0.8f;
+    camera.znear = 0.01f;
+    const output::ReadbackImage normals = render(*scene, {64, 64}, camera, shared::kViewNormal, std::string("alpha_mask_") + number);
+    ASSERT_EQ(normals.width, 64u);
+    // The quad spans (-0.5, -0.5)..(0.5, 0.5); count inside it, a pixel in from its edges.
+    const glm::vec4 clip = camera.projection(1.0f) * camera.view() * glm::vec4(0.5f, 0.5f, 0.0f, 1.0f);
+    const float half = clip.x / clip.w * 32.0f;
+    std::size_t covered = 0;
+    std::size_t inside = 0;
+    for (int y = static_cast<int>(32.0f - half) + 1; y < static_cast<int>(32.0f + half) - 1; ++y) {
+      for (int x = static_cast<int>(32.0f - half) + 1; x < static_cast<int>(32.0f + half) - 1; ++x) {
+        const glm::vec3 normal = pixelLinear(normals, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
+        covered += normal.r + normal.g + normal.b > 0.02f ? 1 : 0;
+        ++inside;
+      }
+    }
+    const double actual = static_cast<double>(covered) / static_cast<double>(inside);
+    EXPECT_NEAR(actual, expected, 0.06) << "cutoff " << material.alphaCutoff << ", alpha factor " << material.baseColorFactor.a;
+  }
 }
 
 // "When interpolation happens after sRGB decoding, the final emissive value should also be about 0.5

@@ -17,6 +17,7 @@
 #include <map>
 #include <set>
 
+#include "fidelity/environment_check.h"
 #include "fidelity/fidelity_render.h"
 #include "fidelity/fidelity_report.h"
 #include "fidelity/image_metrics.h"
@@ -32,14 +33,24 @@ using fidelity::ReferenceKind;
 using fidelity::ReferenceView;
 
 constexpr float kDifferenceGain = 8.0f;  // the strips' difference panel: |linear difference| x 8
+// Face means of our baked maps against the viewer's: half floats, a different sampling basis and smaller
+// irradiance tables leave well under this.
+constexpr double kFilteredMapTolerance = 0.02;
 
 std::filesystem::path referenceFolder() {
   const std::filesystem::path shared = sharedDirectory();
   return shared.empty() ? std::filesystem::path{} : shared / "reference" / "sample-viewer";
 }
 
-// Shared by every test of the suite: created on first use, destroyed in TearDownTestSuite.
+bool referencesPresent() {
+  return !referenceFolder().empty() && std::filesystem::is_directory(referenceFolder()) &&
+         std::filesystem::exists(assetPath("hdri/venice_sunset_1k.hdr"));
+}
+
+// Shared by every test of the suite: one context and one IBL bake, created by the first test that needs
+// them and destroyed (validation counters checked, results reported) after the last test of the binary.
 struct SuiteState {
+  bool initialized = false;
   std::unique_ptr<gpu::GpuContext> context;
   std::unique_ptr<passes::Environment> environment;
   std::string error;  // why the context or the bake failed
@@ -56,10 +67,72 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+SuiteState& sharedSuite() {
+  SuiteState& suite = state();
+  if (suite.initialized) return suite;
+  suite.initialized = true;
+  auto context = gpu::GpuContext::create({.validation = true});
+  if (!context) {
+    suite.error = context.error().message;
+    return suite;
+  }
+  suite.context = std::move(context).value();
+  auto panorama = scene::loadHdr(assetPath("hdri/venice_sunset_1k.hdr"));
+  if (!panorama) {
+    suite.error = panorama.error().message;
+    return suite;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  // The defaults are the Sample Viewer's filtering (environment.h), irradiance and LUT tables excepted.
+  auto environment = passes::bakeEnvironment(*suite.context, *panorama, passes::EnvironmentSettings{});
+  if (!environment) {
+    suite.error = environment.error().message;
+    return suite;
+  }
+  suite.environment = std::make_unique<passes::Environment>(std::move(environment).value());
+  suite.bakeSeconds = secondsSince(start);
+  std::printf("[fidelity] IBL bake (Sample Viewer filtering) %.1f s\n", suite.bakeSeconds);
+  return suite;
+}
+
 std::filesystem::path docsDirectory() {
   const char* value = std::getenv("SALAMANDER_FIDELITY_DOCS");
   return value && *value ? std::filesystem::path(value) : std::filesystem::path{};
 }
+
+void report(const SuiteState& suite) {
+  std::vector<ModelResult> ordered;
+  for (const std::string& name : fidelity::referenceModelNames()) {
+    auto found = suite.results.find(name);
+    if (found != suite.results.end()) ordered.push_back(found->second);
+  }
+  std::printf("[fidelity] linear-light comparison over the model's pixels (bar: PSNR >= %.0f dB)\n%s",
+              fidelity::kPassPsnr, fidelity::consoleTable(ordered).c_str());
+  const std::string table = fidelity::markdownTable(ordered);
+  for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
+    if (directory.empty()) continue;
+    std::filesystem::create_directories(directory);
+    std::ofstream(directory / "table.md") << table;
+  }
+}
+
+// After the binary's last test: the table, then the shared context is destroyed and its validation checked.
+class SuiteTeardown : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    SuiteState& suite = state();
+    if (!suite.results.empty()) report(suite);
+    if (!suite.context) return;
+    suite.context->waitIdle();
+    suite.environment.reset();
+    const auto validation = suite.context->validationCounters();
+    suite.context.reset();
+    EXPECT_EQ(validation->errors.load(), 0u) << "fidelity suite: validation errors (see the log above)";
+    EXPECT_EQ(validation->warnings.load(), 0u) << "fidelity suite: validation warnings not on the allow-list";
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kSuiteTeardown =
+    ::testing::AddGlobalTestEnvironment(new SuiteTeardown);
 
 void writeImage(const std::filesystem::path& path, const output::ReadbackImage& image) {
   auto status = output::writePng(path, image.width, image.height, image.rgba8);
@@ -75,75 +148,16 @@ output::ReadbackImage strip(const output::ReadbackImage& reference, const output
       {fidelity::halfSize(reference), fidelity::halfSize(ours), fidelity::halfSize(difference)}, 4);
 }
 
-class FidelityTest : public ::testing::TestWithParam<std::string> {
- public:
-  static void SetUpTestSuite() {
-    SuiteState& suite = state();
-    if (referenceFolder().empty() || !std::filesystem::is_directory(referenceFolder())) return;
-    const std::filesystem::path hdr = assetPath("hdri/venice_sunset_1k.hdr");
-    if (!std::filesystem::exists(hdr)) return;
-    auto context = gpu::GpuContext::create({.validation = true});
-    if (!context) {
-      suite.error = context.error().message;
-      return;
-    }
-    suite.context = std::move(context).value();
-    auto panorama = scene::loadHdr(hdr);
-    if (!panorama) {
-      suite.error = panorama.error().message;
-      return;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    auto environment = passes::bakeEnvironment(*suite.context, *panorama, passes::EnvironmentSettings{});
-    if (!environment) {
-      suite.error = environment.error().message;
-      return;
-    }
-    suite.environment = std::make_unique<passes::Environment>(std::move(environment).value());
-    suite.bakeSeconds = secondsSince(start);
-    std::printf("[fidelity] IBL bake (Sample Viewer filtering) %.1f s\n", suite.bakeSeconds);
-  }
+// Skips without ../shared; fails when the shared context or bake could not be made.
+#define FIDELITY_REQUIRE_SUITE(suite)                                                                   \
+  if (!referencesPresent()) {                                                                          \
+    GTEST_SKIP() << "needs ../shared/reference/sample-viewer and ../shared/assets/hdri (absent in a fresh clone)"; \
+  }                                                                                                    \
+  SuiteState& suite = sharedSuite();                                                                   \
+  ASSERT_TRUE(suite.error.empty()) << suite.error;                                                     \
+  ASSERT_TRUE(suite.environment)
 
-  static void TearDownTestSuite() {
-    SuiteState& suite = state();
-    if (!suite.results.empty()) report(suite);
-    if (!suite.context) return;
-    suite.context->waitIdle();
-    suite.environment.reset();
-    const auto validation = suite.context->validationCounters();
-    suite.context.reset();
-    EXPECT_EQ(validation->errors.load(), 0u) << "validation errors (see the log above)";
-    EXPECT_EQ(validation->warnings.load(), 0u) << "validation warnings not on the allow-list (see the log above)";
-  }
-
- protected:
-  void SetUp() override {
-    if (referenceFolder().empty() || !std::filesystem::is_directory(referenceFolder())) {
-      GTEST_SKIP() << "needs ../shared/reference/sample-viewer (absent in a fresh clone)";
-    }
-    if (!std::filesystem::exists(assetPath("hdri/venice_sunset_1k.hdr"))) {
-      GTEST_SKIP() << "needs ../shared/assets/hdri/venice_sunset_1k.hdr";
-    }
-    ASSERT_TRUE(state().error.empty()) << state().error;
-    ASSERT_TRUE(state().environment);
-  }
-
-  static void report(const SuiteState& suite) {
-    std::vector<ModelResult> ordered;
-    for (const std::string& name : fidelity::referenceModelNames()) {
-      auto found = suite.results.find(name);
-      if (found != suite.results.end()) ordered.push_back(found->second);
-    }
-    std::printf("[fidelity] linear-light comparison over the model's pixels (bar: PSNR >= %.0f dB)\n%s",
-                fidelity::kPassPsnr, fidelity::consoleTable(ordered).c_str());
-    const std::string table = fidelity::markdownTable(ordered);
-    for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
-      if (directory.empty()) continue;
-      std::filesystem::create_directories(directory);
-      std::ofstream(directory / "table.md") << table;
-    }
-  }
-};
+class FidelityTest : public ::testing::TestWithParam<std::string> {};
 
 TEST(FidelityReferences, CoverEveryModelOfTheReferenceSet) {
   if (referenceFolder().empty()) GTEST_SKIP() << "needs ../shared/reference/sample-viewer (absent in a fresh clone)";
@@ -162,7 +176,7 @@ TEST(FidelityReferences, CoverEveryModelOfTheReferenceSet) {
 }
 
 TEST_P(FidelityTest, MatchesTheSampleViewer) {
-  SuiteState& suite = state();
+  FIDELITY_REQUIRE_SUITE(suite);
   const std::string& model = GetParam();
   const std::filesystem::path shared = sharedDirectory();
   auto none = fidelity::readReferenceView(shared, model, ReferenceKind::None);
@@ -181,15 +195,7 @@ TEST_P(FidelityTest, MatchesTheSampleViewer) {
 
   const auto start = std::chrono::steady_clock::now();
   auto renderer = fidelity::ModelRenderer::create(*suite.context, none->model, *suite.environment,
-                                                  std::getenv("FIDELITY_SMALL") ? VkExtent2D{128, 128} : VkExtent2D{referenceNone->width, referenceNone->height});
-  if (std::getenv("FIDELITY_SMALL")) {
-    auto st = fidelity::referenceSettings(*none, 0);
-    auto cam = none->camera;
-    if (std::getenv("FIDELITY_SUN")) { st.sun.enabled = true; st.shadows = true; }
-    if (std::getenv("FIDELITY_INF")) { cam.zfar = 0; }
-    if (std::getenv("FIDELITY_NOIBL")) { st.imageBasedLighting = false; }
-    std::printf("rendering\n"); std::fflush(stdout);
-    auto im = (*renderer)->render(cam, st); writeImage("/tmp/look/small.png", im); return; }
+                                                  {referenceNone->width, referenceNone->height});
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
   const renderer::RenderSettings noneSettings = fidelity::referenceSettings(*none, shared::kTonemapNone);
   const output::ReadbackImage oursNone = (*renderer)->render(none->camera, noneSettings);
@@ -227,11 +233,47 @@ TEST_P(FidelityTest, MatchesTheSampleViewer) {
   EXPECT_GE(result.none.psnr, fidelity::kPassPsnr)
       << model << ", tone mapping none: MAE " << result.none.meanAbsoluteError << ", worst 1% "
       << result.none.worstPercentError << "; reproduce with: salamander " << none->model.string()
-      << " --headless --size 512x512 --env venice_sunset_1k.hdr --sun off --tonemap none --sample-viewer --camera \""
+      << " --headless --size 512x512 --env venice_sunset_1k.hdr --tonemap none --sample-viewer --camera \""
       << fidelity::cameraArgument(none->camera) << "\"";
   EXPECT_GE(result.neutral.psnr, fidelity::kPassPsnr)
       << model << ", Khronos PBR Neutral: MAE " << result.neutral.meanAbsoluteError << ", worst 1% "
       << result.neutral.worstPercentError;
+}
+
+// The baked maps against the viewer's own filtered maps (face means from the reference's iblCheck): checks
+// orientation, the roughness of every mip and the filtering in one go, independently of any model.
+TEST(FidelityEnvironment, BakedMapsMatchTheSampleViewersFilteredMaps) {
+  FIDELITY_REQUIRE_SUITE(suite);
+  std::optional<fidelity::ReferenceFilteredMaps> reference;
+  for (const std::string& model : fidelity::referenceModelNames()) {
+    for (ReferenceKind kind : {ReferenceKind::None, ReferenceKind::NoBackground, ReferenceKind::PbrNeutral}) {
+      if (!reference) {
+        reference = fidelity::readReferenceFilteredMaps(
+            referenceFolder() / (model + fidelity::referenceSuffix(kind) + ".json"));
+      }
+    }
+  }
+  ASSERT_TRUE(reference) << "no reference .json holds the viewer's filtered-map check (iblCheck)";
+  const passes::Environment& environment = *suite.environment;
+  auto irradiance = passes::readImage(*suite.context, environment.irradianceCube, 0, 0, 6);
+  ASSERT_TRUE(irradiance.ok()) << irradiance.error().message;
+  const double irradianceDifference =
+      fidelity::largestRelativeDifference(fidelity::salamanderFaceMeans(*irradiance), reference->lambertian);
+  std::printf("[fidelity] irradiance: largest face-mean difference %.2f%%\n", 100.0 * irradianceDifference);
+  EXPECT_LT(irradianceDifference, kFilteredMapTolerance) << "Lambertian irradiance";
+  // The viewer writes one mip more than its lookup reads (roughness 1.25); compare the mips both have.
+  const std::uint32_t mips = std::min<std::uint32_t>(environment.prefilteredMips,
+                                                     static_cast<std::uint32_t>(reference->ggx.size()));
+  ASSERT_GE(mips, 5u);
+  for (std::uint32_t mip = 0; mip < mips; ++mip) {
+    auto prefiltered = passes::readImage(*suite.context, environment.prefilteredCube, mip, 0, 6);
+    ASSERT_TRUE(prefiltered.ok()) << prefiltered.error().message;
+    const double difference =
+        fidelity::largestRelativeDifference(fidelity::salamanderFaceMeans(*prefiltered), reference->ggx[mip]);
+    std::printf("[fidelity] GGX mip %u (roughness %.2f): largest face-mean difference %.2f%%\n", mip,
+                static_cast<double>(mip) / static_cast<double>(environment.prefilteredMips - 1), 100.0 * difference);
+    EXPECT_LT(difference, kFilteredMapTolerance) << "GGX mip " << mip;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityTest, ::testing::ValuesIn(fidelity::referenceModelNames()),

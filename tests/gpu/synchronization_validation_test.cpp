@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gpu/resources.h"
 #include "renderer/camera.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
@@ -125,6 +126,28 @@ TEST_F(SynchronizationValidationTest, AlphaBlendModeTest) {
 TEST_F(SynchronizationValidationTest, Sponza) {
   // Many draws, textures and materials.
   renderAsset("Sponza/glTF-Draco-decoded/Sponza.gltf", {96, 64});
+}
+
+// Synchronization validation itself is on and works: two transfer writes to one buffer with no barrier
+// between them are a write-after-write hazard, reported as an error. (The suite above relies on this.)
+TEST(SynchronizationValidationControl, AMissingBarrierIsReported) {
+  auto created = gpu::GpuContext::create({.validation = true, .synchronizationValidation = true});
+  ASSERT_TRUE(created.ok()) << created.error().message;
+  std::unique_ptr<gpu::GpuContext> context = std::move(created).value();
+  const auto counters = context->validationCounters();
+  auto buffer = gpu::Buffer::create(*context, {.size = 256,
+                                               .usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                               .name = "hazard target (expected SYNC-HAZARD error below)"});
+  ASSERT_TRUE(buffer.ok()) << buffer.error().message;
+  context->immediateSubmit(
+      [&](VkCommandBuffer commandBuffer) {
+        vkCmdFillBuffer(commandBuffer, buffer->handle(), 0, 256, 1u);
+        vkCmdFillBuffer(commandBuffer, buffer->handle(), 0, 256, 2u);  // no barrier: WAW
+      },
+      "deliberate hazard");
+  EXPECT_GE(counters->errors.load(), 1u) << "synchronization validation did not report the missing barrier";
+  buffer->reset();
+  context.reset();
 }
 
 // The leak check itself works: an object left alive at shutdown is reported as a validation error when the

@@ -79,7 +79,7 @@ void main() {
   vec3 emissive = material.emissiveFactor * sampleMaterialTexture(emissiveTexture, material, 4u, coordinates).rgb;
 
   outAlbedo = vec4(baseColor.rgb, occlusion);
-  outNormal = vec4(encodeNormal(normal), 1.0);
+  outNormal = encodeNormal(normal, (frame.flags & kFlagOctahedralNormals) != 0u);
   outParameters = vec2(roughness, metallic);
   outEmissive = emissive;
 }
