@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <optional>
 
 #include "output/image_file.h"
 #include "renderer/camera.h"
@@ -56,6 +57,15 @@ class ReferenceImagesTest : public GpuTest {
     EXPECT_LE(errors.meanAbsoluteError, kMaximumMeanError) << name;
   }
 
+  // `camera`: nullopt frames the model's bounds.
+  void checkAsset(const std::string& relative, const std::string& name,
+                  std::optional<renderer::CameraState> camera = std::nullopt) {
+    const auto path = assetPath(relative);
+    SKIP_WITHOUT_ASSET(path);
+    auto scene = scene::loadGltf(path);
+    ASSERT_TRUE(scene.ok()) << scene.error().message;
+    check(*scene, camera ? *camera : renderer::frameBounds(scene->bounds, glm::radians(45.0f)), name);
+  }
 };
 
 TEST_F(ReferenceImagesTest, DefaultScene) {
@@ -63,8 +73,24 @@ TEST_F(ReferenceImagesTest, DefaultScene) {
   check(scene, renderer::fromSceneCamera(scene.cameras.front(), scene.bounds), "default_scene");
 }
 
-// Asset references (DamagedHelmet, AlphaBlendModeTest, NormalTangentMirrorTest, MetalRoughSpheres) are not
-// stored yet: generating them did not finish on the loaded machine this session (see the issue note).
+TEST_F(ReferenceImagesTest, DamagedHelmet) { checkAsset("DamagedHelmet/glTF-Binary/DamagedHelmet.glb", "damaged_helmet"); }
+TEST_F(ReferenceImagesTest, AlphaBlendModeTest) { checkAsset("AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", "alpha_blend_mode"); }
+TEST_F(ReferenceImagesTest, NormalTangentMirrorTest) {
+  checkAsset("NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf", "normal_tangent_mirror");
+}
+TEST_F(ReferenceImagesTest, MetalRoughSpheresNoTextures) {
+  checkAsset("MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", "metal_rough_spheres");
+}
+// Inside the atrium, down the nave: alpha-masked foliage, many materials, sun shadows through the roof.
+TEST_F(ReferenceImagesTest, SponzaInterior) {
+  renderer::CameraState camera;
+  camera.eye = {-9.0f, 1.8f, -0.4f};
+  camera.target = {4.0f, 3.2f, 0.3f};
+  camera.yfov = glm::radians(60.0f);
+  camera.znear = 0.05f;
+  camera.zfar = 60.0f;
+  checkAsset("Sponza/glTF-Draco-decoded/Sponza.gltf", "sponza_interior", camera);
+}
 
 }  // namespace
 }  // namespace salamander::test
