@@ -10,18 +10,24 @@
 # runs, so local runs build on earlier ones. A crash, hang, leak or out-of-memory ends with exit status 1 and
 # the input saved in DIR/TARGET/artifacts; commit it as tests/fuzz/regressions/TARGET/<name> and the unit
 # test FuzzRegressions.ReplayCommittedInputs replays it on every `make test`.
+#
+# --seed N (default $FUZZ_SEED, else 1) fixes libFuzzer's random seed, so that `make test` explores the same
+# inputs on every run and a red CI means a change, not luck; --seed 0 draws a new seed each run (use it
+# locally, for longer, to find new problems).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=40
+seed="${FUZZ_SEED:-1}"
 fuzzer=""
 work=""
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
     --fuzzer) fuzzer="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     gltf|image|hdr) targets+=("$1"); shift ;;
     *) echo "fuzz.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -65,9 +71,9 @@ for target in "${targets[@]}"; do
   done < <(seed_files "$target")
   dictionary=()
   [ -f "$root/tests/fuzz/$target.dict" ] && dictionary=(-dict="$root/tests/fuzz/$target.dict")
-  echo "fuzz.sh: $target for ${seconds}s from $(find "$corpus" -type f | wc -l) corpus inputs"
+  echo "fuzz.sh: $target for ${seconds}s (seed $seed) from $(find "$corpus" -type f | wc -l) corpus inputs"
   # -rss_limit_mb/-malloc_limit_mb make "allocates without bound" a finding; -timeout makes a hang one.
-  if ! "$binary" "$corpus" "${dictionary[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$binary" "$corpus" "${dictionary[@]}" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
       -malloc_limit_mb=2048 -max_len=131072 -print_final_stats=1 -artifact_prefix="$artifacts/"; then
     echo "fuzz.sh: $target FOUND A PROBLEM; the input is in $artifacts:" >&2
     ls -1 "$artifacts" >&2

@@ -19,6 +19,7 @@
 
 #include "core/log.h"
 #include "scene/gltf_internal.h"
+#include "scene/jpeg_check.h"
 
 namespace salamander::scene::gltf {
 namespace {
@@ -83,6 +84,10 @@ std::optional<Image> decode(EncodedImage& encoded, std::string& problem) {
   } else {
     if (encoded.bytes.size() > static_cast<std::size_t>(INT_MAX)) {
       problem = "image file is too large";
+      return std::nullopt;
+    }
+    if (auto jpegProblem = jpegStructureProblem(encoded.bytes)) {
+      problem = *jpegProblem;
       return std::nullopt;
     }
     int channels = 0;

@@ -304,8 +304,9 @@ TEST_F(AssetChecksTest, OrientationArrowsPointAtTheirTargetsAndMatchTheScreensho
   const renderer::CameraState back = lookAt(scene->bounds.center() - corner * distance, scene->bounds.center(), 45.0f);
   const renderer::RenderSettings albedo = viewSettings(shared::kViewAlbedo);
   std::size_t arrowsSeen = 0;
-  for (const auto& [camera, view] : {std::pair{front, "front"}, std::pair{back, "back"}}) {
+  for (const auto& [cornerCamera, view] : {std::pair{front, "front"}, std::pair{back, "back"}}) {
     SCOPED_TRACE(view);
+    const renderer::CameraState camera = cornerCamera;  // a structured binding cannot be captured (clang 14)
     const std::string suffix = std::string("_") + view;
     const ReadbackImage targets = renderOnce(targetsOnCube, extent, camera, albedo, "orientation_targets" + suffix);
     const ReadbackImage cube = renderOnce(bareCube, extent, camera, albedo, "orientation_cube" + suffix);

@@ -1,0 +1,66 @@
+#include "scene/jpeg_check.h"
+
+#include <fmt/format.h>
+
+namespace salamander::scene {
+namespace {
+
+constexpr std::uint8_t kMarkerStart = 0xFF;
+constexpr std::uint8_t kStartOfImage = 0xD8;
+constexpr std::uint8_t kEndOfImage = 0xD9;
+constexpr std::uint8_t kDefineHuffmanTables = 0xC4;
+constexpr std::size_t kMaximumCodes = 256;  // symbols of one Huffman table (JPEG: 8-bit symbols)
+
+bool isStandalone(std::uint8_t marker) {
+  return marker == kStartOfImage || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7);
+}
+
+// One DHT segment's payload: a sequence of (class/id byte, 16 counts, the symbols).
+std::optional<std::string> checkHuffmanTables(std::span<const std::uint8_t> payload, std::size_t offset) {
+  std::size_t position = 0;
+  while (position < payload.size()) {
+    if (payload.size() - position < 17) return std::nullopt;  // truncated: stb_image reports it
+    std::size_t codes = 0;
+    for (std::size_t length = 0; length < 16; ++length) codes += payload[position + 1 + length];
+    if (codes > kMaximumCodes) {
+      return fmt::format("corrupt JPEG: a Huffman table at byte {} declares {} codes (at most {})", offset + position,
+                         codes, kMaximumCodes);
+    }
+    position += 17 + codes;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> jpegStructureProblem(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < 2 || bytes[0] != kMarkerStart || bytes[1] != kStartOfImage) return std::nullopt;
+  std::size_t position = 2;
+  while (position + 1 < bytes.size()) {
+    if (bytes[position] != kMarkerStart) {
+      ++position;  // entropy-coded data (after a scan) or garbage: skip to the next marker
+      continue;
+    }
+    const std::uint8_t marker = bytes[position + 1];
+    if (marker == kMarkerStart) {  // fill byte
+      ++position;
+      continue;
+    }
+    if (marker == 0x00 || isStandalone(marker)) {  // stuffed byte or restart marker inside a scan
+      position += 2;
+      continue;
+    }
+    if (marker == kEndOfImage) return std::nullopt;
+    if (position + 4 > bytes.size()) return std::nullopt;
+    const std::size_t length = (std::size_t{bytes[position + 2]} << 8) | bytes[position + 3];
+    if (length < 2 || position + 2 + length > bytes.size()) return std::nullopt;  // stb_image rejects it
+    if (marker == kDefineHuffmanTables) {
+      if (auto problem = checkHuffmanTables(bytes.subspan(position + 4, length - 2), position + 4)) return problem;
+    }
+    // After a start-of-scan segment the entropy-coded data follows; the loop walks it to the next marker.
+    position += 2 + length;
+  }
+  return std::nullopt;
+}
+
+}  // namespace salamander::scene
