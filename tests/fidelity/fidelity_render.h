@@ -42,12 +42,14 @@ struct RenderedModel {
 // several settings. The environment must outlive it.
 class ModelRenderer {
  public:
+  // `upload` defaults to the viewer's texture filtering (upload::UploadOptions::sampleViewerFiltering).
   static Result<std::unique_ptr<ModelRenderer>> create(gpu::GpuContext& context, const std::filesystem::path& model,
-                                                       const passes::Environment& environment, VkExtent2D extent) {
+                                                       const passes::Environment& environment, VkExtent2D extent,
+                                                       const upload::UploadOptions& upload = {.sampleViewerFiltering = true}) {
     std::unique_ptr<ModelRenderer> renderer(new ModelRenderer);
     auto cpu = scene::loadGltf(model);
     if (!cpu) return cpu.error();
-    auto gpuScene = upload::GpuScene::upload(context, *cpu, {.sampleViewerFiltering = true});
+    auto gpuScene = upload::GpuScene::upload(context, *cpu, upload);
     if (!gpuScene) return gpuScene.error();
     renderer->scene_ = std::make_unique<upload::GpuScene>(std::move(gpuScene).value());
     // The sun is off: the shadow map is never rendered, so keep it minimal.

@@ -222,8 +222,8 @@ TEST_P(FidelityTest, MatchesTheSampleViewer) {
   for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
     if (directory.empty()) continue;
     writeImage(directory / (model + ".png"), strip(*referenceNone, oursNone, mask));
-    writeImage(directory / (model + "_pbr_neutral.png"), strip(*referenceNeutral, oursNeutral, mask));
   }
+  writeImage(outputDirectory() / "fidelity" / (model + "_pbr_neutral.png"), strip(*referenceNeutral, oursNeutral, mask));
   // Full-size renders for a closer look (not for the docs: too large).
   writeImage(outputDirectory() / "fidelity" / "full" / (model + "_none.png"), oursNone);
   writeImage(outputDirectory() / "fidelity" / "full" / (model + "_pbr_neutral.png"), oursNeutral);
@@ -275,6 +275,69 @@ TEST(FidelityEnvironment, BakedMapsMatchTheSampleViewersFilteredMaps) {
     EXPECT_LT(difference, kFilteredMapTolerance) << "GGX mip " << mip;
   }
 }
+
+// Where Salamander differs from the viewer on purpose, the suite above renders with the viewer's convention;
+// this test renders both ways, writes reference | Salamander's default | the viewer's convention for
+// docs/FIDELITY.md and checks that the convention option is what closes the gap.
+struct DeliberateDifference {
+  const char* name;
+  const char* model;
+  bool overBackground;  // compare the background pixels instead of the model's
+};
+
+class FidelityDifferences : public ::testing::TestWithParam<DeliberateDifference> {};
+
+TEST_P(FidelityDifferences, TheViewersConventionClosesTheGap) {
+  FIDELITY_REQUIRE_SUITE(suite);
+  const DeliberateDifference& difference = GetParam();
+  const std::filesystem::path shared = sharedDirectory();
+  auto view = fidelity::readReferenceView(shared, difference.model, ReferenceKind::None);
+  ASSERT_TRUE(view.ok()) << view.error().message;
+  auto reference = output::readPng(view->image);
+  ASSERT_TRUE(reference.ok()) << reference.error().message;
+  auto noBackground = fidelity::readReferenceView(shared, difference.model, ReferenceKind::NoBackground);
+  ASSERT_TRUE(noBackground.ok()) << noBackground.error().message;
+  auto noBackgroundImage = output::readPng(noBackground->image);
+  ASSERT_TRUE(noBackgroundImage.ok()) << noBackgroundImage.error().message;
+  std::vector<bool> mask = fidelity::modelMask(*noBackgroundImage);
+  if (difference.overBackground) mask = fidelity::invertMask(mask);
+
+  const VkExtent2D extent{reference->width, reference->height};
+  const renderer::RenderSettings viewerSettings = fidelity::referenceSettings(*view, shared::kTonemapNone);
+  renderer::RenderSettings ownSettings = viewerSettings;
+  upload::UploadOptions ownUpload{.sampleViewerFiltering = true};
+  if (std::string(difference.name) == "filtering") ownUpload.sampleViewerFiltering = false;
+  if (std::string(difference.name) == "background") ownSettings.sampleViewerBackground = false;
+  auto viewerRenderer = fidelity::ModelRenderer::create(*suite.context, view->model, *suite.environment, extent);
+  ASSERT_TRUE(viewerRenderer.ok()) << viewerRenderer.error().message;
+  auto ownRenderer =
+      fidelity::ModelRenderer::create(*suite.context, view->model, *suite.environment, extent, ownUpload);
+  ASSERT_TRUE(ownRenderer.ok()) << ownRenderer.error().message;
+  const output::ReadbackImage viewerConvention = (*viewerRenderer)->render(view->camera, viewerSettings);
+  const output::ReadbackImage own = (*ownRenderer)->render(view->camera, ownSettings);
+
+  const fidelity::LinearImage linearReference = fidelity::decodeGamma(*reference);
+  const double ownPsnr = fidelity::compareLinear(fidelity::decodeGamma(own), linearReference, mask).psnr;
+  const double viewerPsnr = fidelity::compareLinear(fidelity::decodeGamma(viewerConvention), linearReference, mask).psnr;
+  std::printf("[fidelity] %s on %s: Salamander's default %.2f dB, the viewer's convention %.2f dB\n", difference.name,
+              difference.model, ownPsnr, viewerPsnr);
+  EXPECT_GT(viewerPsnr, ownPsnr + 1.0) << "the option does not move the image towards the viewer's";
+
+  const output::ReadbackImage panels = fidelity::sideBySide(
+      {fidelity::halfSize(*reference), fidelity::halfSize(own), fidelity::halfSize(viewerConvention)}, 4);
+  for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
+    if (directory.empty()) continue;
+    std::filesystem::create_directories(directory);
+    writeImage(directory / (std::string("difference_") + difference.name + ".png"), panels);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityDifferences,
+                         ::testing::Values(DeliberateDifference{"filtering", "NormalTangentTest", false},
+                                           DeliberateDifference{"background", "NormalTangentTest", true}),
+                         [](const ::testing::TestParamInfo<DeliberateDifference>& parameter) {
+                           return std::string(parameter.param.name);
+                         });
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityTest, ::testing::ValuesIn(fidelity::referenceModelNames()),
                          [](const ::testing::TestParamInfo<std::string>& parameter) { return parameter.param; });
