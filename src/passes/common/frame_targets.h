@@ -21,7 +21,7 @@ struct FrameTargets {
   VkExtent2D extent{};
   TargetImage depth;       // D32_SFLOAT, reverse Z (1 near, 0 far/background)
   TargetImage albedo;      // R8G8B8A8_SRGB: rgb base colour, a material occlusion
-  TargetImage normal;      // R8G8B8A8_UNORM: world normal * 0.5 + 0.5
+  TargetImage normal;      // R8G8B8A8_UNORM: world normal, octahedral 2x16 bits or n * 0.5 + 0.5 (lib/packing.glsl)
   TargetImage parameters;  // R8G8_UNORM: r roughness, g metallic
   TargetImage emissive;    // B10G11R11_UFLOAT: emitted radiance
   TargetImage hdr;         // R16G16B16A16_SFLOAT: lit scene
