@@ -28,6 +28,15 @@ if(GPU_TEST_SOURCES)
     SALAMANDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
+  # The device profiles of src/gpu/device_features.h on this driver: Vulkan 1.2 + extensions, and that
+  # without buffer device address (what RenderDoc presents on lavapipe). Pixel tests against the stored
+  # references, the physics tests and synchronization validation, each profile in its own process.
+  set(PROFILE_TESTS "ReferenceImagesTest.*:LightingPhysics*:SynchronizationValidationTest.DefaultScene*:FurnaceTest.*")
+  foreach(profile vulkan12 vulkan12-no-bda)
+    add_test(NAME gpu_profile_${profile} COMMAND gpu_tests --gtest_filter=${PROFILE_TESTS})
+    set_tests_properties(gpu_profile_${profile} PROPERTIES LABELS "gpu;profile"
+      ENVIRONMENT "${GPU_TEST_ENVIRONMENT};SALAMANDER_DEVICE_PROFILE=${profile}")
+  endforeach()
 endif()
 
 # --- Window mode and RenderDoc capture (issue "The application a graphics programmer uses") ---

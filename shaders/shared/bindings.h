@@ -11,6 +11,7 @@ SHARED_CONST(uint, kFrameSet, 0u);
 SHARED_CONST(uint, kFrameUniformsBinding, 0u);
 SHARED_CONST(uint, kLightsBinding, 1u);
 SHARED_CONST(uint, kMaterialsBinding, 2u);
+SHARED_CONST(uint, kVerticesBinding, 3u);  // read only where the device has no buffer device address
 
 // Set 1 of geometry passes: one material's textures (no descriptor indexing on lavapipe).
 SHARED_CONST(uint, kMaterialSet, 1u);

@@ -1,6 +1,7 @@
 // The render graph's barrier derivation (compile) and recording (execute). See render_graph.h for the
 // rules; this file is the only place in the project that decides synchronization between passes.
 #include "frame/render_graph.h"
+#include "gpu/device_commands.h"
 
 #include <fmt/format.h>
 
@@ -283,7 +284,7 @@ void recordBarriers(VkCommandBuffer commandBuffer, const PassBarriers& barriers)
   dependency.pBufferMemoryBarriers = barriers.bufferBarriers.data();
   dependency.imageMemoryBarrierCount = static_cast<std::uint32_t>(barriers.imageBarriers.size());
   dependency.pImageMemoryBarriers = barriers.imageBarriers.data();
-  vkCmdPipelineBarrier2(commandBuffer, &dependency);
+  gpu::deviceCommands().pipelineBarrier2(commandBuffer, &dependency);
 }
 
 // Label colours cycle through a small palette so that neighbouring passes differ in a capture tool.

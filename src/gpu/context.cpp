@@ -1,4 +1,6 @@
 #include "gpu/context.h"
+#include "gpu/device_commands.h"
+#include "gpu/device_features.h"
 
 #include <algorithm>
 #include <cstring>
@@ -33,6 +35,9 @@ constexpr AllowedWarning kAllowedWarnings[] = {
     {"UNASSIGNED-BestPractices-ClearAttachment-ClearImage", "clears are load ops"},
     {"UNASSIGNED-BestPractices-vkCmdBeginRenderPass-attachment-clear", "clears are load ops"},
     {"BestPractices-vkEndCommandBuffer-VtxIndexOutOfBounds", "vertex pulling reads via buffer address"},
+    {"UNASSIGNED-BestPractices-SpirvDeprecated_WorkgroupSize",
+     "the shaders are SPIR-V 1.5 so that one set serves Vulkan 1.2 devices too (gpu/device_features.h); there a "
+     "specialised workgroup size is the WorkgroupSize built-in, which only SPIR-V 1.6 replaced by LocalSizeId"},
     // Reliability (issue 7), found by tests/gpu/synchronization_validation_test.cpp (syncval reports no hazard):
     {"UNASSIGNED-BestPractices-ImageBarrierAccessLayout",
      "a heuristic, not a hazard, and wrong twice here: the Debian 12 layer (1.3.239) checks synchronization2 bits "
@@ -92,31 +97,6 @@ std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device) {
   return extensions;
 }
 
-// The features Salamander cannot run without; a missing one is reported by name.
-struct RequiredFeatures {
-  VkPhysicalDeviceVulkan13Features vulkan13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-  VkPhysicalDeviceVulkan12Features vulkan12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES,
-                                            .pNext = &vulkan13};
-  VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &vulkan12};
-};
-
-std::string missingFeature(VkPhysicalDevice device) {
-  RequiredFeatures supported;
-  vkGetPhysicalDeviceFeatures2(device, &supported.features);
-  VkPhysicalDeviceProperties properties;
-  vkGetPhysicalDeviceProperties(device, &properties);
-  if (properties.apiVersion < VK_API_VERSION_1_3) return "Vulkan 1.3";
-  if (!supported.vulkan13.dynamicRendering) return "dynamicRendering";
-  if (!supported.vulkan13.synchronization2) return "synchronization2";
-  if (!supported.vulkan13.maintenance4) return "maintenance4";
-  if (!supported.vulkan12.bufferDeviceAddress) return "bufferDeviceAddress";
-  if (!supported.vulkan12.scalarBlockLayout) return "scalarBlockLayout";
-  if (!supported.vulkan12.timelineSemaphore) return "timelineSemaphore";
-  if (!supported.vulkan12.separateDepthStencilLayouts) return "separateDepthStencilLayouts";
-  if (!supported.features.features.shaderInt64) return "shaderInt64";
-  return {};
-}
-
 }  // namespace
 
 Result<std::unique_ptr<GpuContext>> GpuContext::create(const ContextOptions& options) {
@@ -162,7 +142,7 @@ Status GpuContext::initialize(const ContextOptions& options) {
       .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
       .pApplicationName = options.applicationName.c_str(),
       .pEngineName = "salamander",
-      .apiVersion = VK_API_VERSION_1_3,
+      .apiVersion = vulkan12Requested() ? VK_API_VERSION_1_2 : VK_API_VERSION_1_3,
   };
   // The messenger info in the instance's chain also reports instance creation and destruction; the
   // validation features go in the same chain (never in the standalone messenger's, whose pNext must be null).
@@ -212,9 +192,9 @@ Status GpuContext::initialize(const ContextOptions& options) {
   if (!options.gpuName.empty() && score(physicalDevice_) < 100) {
     return makeError("--gpu {}: no device's name contains it (found {})", options.gpuName, properties_.deviceName);
   }
-  if (std::string missing = missingFeature(physicalDevice_); !missing.empty()) {
-    return makeError("the Vulkan device '{}' lacks the required feature {}", properties_.deviceName, missing);
-  }
+  auto profile = chooseDeviceProfile(physicalDevice_);
+  if (!profile) return profile.error();
+  profile_ = *profile;
 
   // --- queue: one family with graphics + compute (graphics implies transfer).
   std::uint32_t familyCount = 0;
@@ -240,8 +220,11 @@ Status GpuContext::initialize(const ContextOptions& options) {
   capabilities_.memoryBudget = hasExtension(available, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
   if (capabilities_.memoryBudget) enabledExtensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
 
-  RequiredFeatures supported;
+  FeatureChain supported(profile_.core13);
   vkGetPhysicalDeviceFeatures2(physicalDevice_, &supported.features);
+  if (!profile_.core13) {
+    for (const char* extension : kVulkan12Extensions) enabledExtensions.push_back(extension);
+  }
   capabilities_.samplerAnisotropy = supported.features.features.samplerAnisotropy;
   capabilities_.maxAnisotropy = properties_.limits.maxSamplerAnisotropy;
   capabilities_.depthClamp = supported.features.features.depthClamp;
@@ -256,19 +239,8 @@ Status GpuContext::initialize(const ContextOptions& options) {
   capabilities_.driverName = std::string(driver.driverName) + " " + driver.driverInfo;
   capabilities_.isLavapipe = driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE;
 
-  RequiredFeatures enabled;
-  enabled.vulkan13.dynamicRendering = VK_TRUE;
-  enabled.vulkan13.synchronization2 = VK_TRUE;
-  enabled.vulkan13.maintenance4 = VK_TRUE;  // LocalSizeId (specialised workgroup sizes), relaxed interface matching
-  enabled.vulkan12.bufferDeviceAddress = VK_TRUE;
-  enabled.vulkan12.scalarBlockLayout = VK_TRUE;
-  enabled.vulkan12.timelineSemaphore = VK_TRUE;
-  enabled.vulkan12.separateDepthStencilLayouts = VK_TRUE;
-  enabled.vulkan12.hostQueryReset = supported.vulkan12.hostQueryReset;
-  enabled.features.features.shaderInt64 = VK_TRUE;
-  enabled.features.features.samplerAnisotropy = supported.features.features.samplerAnisotropy;
-  enabled.features.features.depthClamp = supported.features.features.depthClamp;
-  enabled.features.features.fragmentStoresAndAtomics = supported.features.features.fragmentStoresAndAtomics;
+  FeatureChain enabled(profile_.core13);
+  enableFeatures(physicalDevice_, profile_, enabled);
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{
       .sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,
@@ -288,6 +260,7 @@ Status GpuContext::initialize(const ContextOptions& options) {
     device_ = VK_NULL_HANDLE;
     return makeError("cannot create a device on '{}' ({})", properties_.deviceName, detail::vulkanResultName(result));
   }
+  loadDeviceCommands(device_, profile_.core13);
   vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
   setName(queue_, VK_OBJECT_TYPE_QUEUE, "graphics+compute queue");
 
@@ -309,10 +282,15 @@ Status GpuContext::initialize(const ContextOptions& options) {
 
   allocator_ = std::make_unique<DeviceAllocator>(
       physicalDevice_, device_,
-      AllocatorOptions{.capBytes = options.memoryCapBytes, .memoryBudget = capabilities_.memoryBudget});
-  log::info("GPU: {} ({}), Vulkan {}.{}.{}", properties_.deviceName, capabilities_.driverName,
+      AllocatorOptions{.capBytes = options.memoryCapBytes,
+                       .bufferDeviceAddress = profile_.bufferDeviceAddress,
+                       .memoryBudget = capabilities_.memoryBudget});
+  log::info("GPU: {} ({}), Vulkan {}.{}.{}{}", properties_.deviceName, capabilities_.driverName,
             VK_API_VERSION_MAJOR(properties_.apiVersion), VK_API_VERSION_MINOR(properties_.apiVersion),
-            VK_API_VERSION_PATCH(properties_.apiVersion));
+            VK_API_VERSION_PATCH(properties_.apiVersion),
+            profile_.core13 ? (profile_.bufferDeviceAddress ? "" : ", without buffer device address")
+                            : (profile_.bufferDeviceAddress ? ", driven as Vulkan 1.2 + extensions"
+                                                            : ", driven as Vulkan 1.2 + extensions without buffer device address"));
   return success();
 }
 
@@ -370,7 +348,7 @@ std::uint64_t GpuContext::submit(const std::vector<VkCommandBuffer>& commandBuff
       .signalSemaphoreInfoCount = static_cast<std::uint32_t>(allSignals.size()),
       .pSignalSemaphoreInfos = allSignals.data(),
   };
-  const VkResult result = vkQueueSubmit2(queue_, 1, &submitInfo, VK_NULL_HANDLE);
+  const VkResult result = gpu::deviceCommands().queueSubmit2(queue_, 1, &submitInfo, VK_NULL_HANDLE);
   if (result == VK_ERROR_DEVICE_LOST) {
     log::error("device lost while submitting {}", description);
   }

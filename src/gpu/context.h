@@ -18,6 +18,7 @@
 #include <vulkan/vulkan.h>
 
 #include "core/result.h"
+#include "gpu/device_features.h"
 #include "gpu/memory/device_allocator.h"
 
 namespace salamander::gpu {
@@ -70,6 +71,8 @@ class GpuContext {
   std::uint32_t queueFamily() const { return queueFamily_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   const DeviceCapabilities& capabilities() const { return capabilities_; }
+  // How the device is driven (Vulkan 1.3 or 1.2 + extensions; with or without buffer device address).
+  const DeviceProfile& profile() const { return profile_; }
   DeviceAllocator& allocator() { return *allocator_; }
   const DeviceAllocator& allocator() const { return *allocator_; }
   const ValidationCounters& validation() const { return *validationCounters_; }
@@ -117,6 +120,7 @@ class GpuContext {
   std::uint32_t queueFamily_ = 0;
   VkPhysicalDeviceProperties properties_{};
   DeviceCapabilities capabilities_;
+  DeviceProfile profile_;
   std::unique_ptr<DeviceAllocator> allocator_;
   std::shared_ptr<ValidationCounters> validationCounters_ = std::make_shared<ValidationCounters>();
   VkSemaphore timeline_ = VK_NULL_HANDLE;

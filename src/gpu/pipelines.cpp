@@ -18,8 +18,18 @@ struct ShaderModule {
   }
 };
 
+// The vertex stages that draw the scene pull vertices through their buffer device address; a device
+// without it gets their variant that reads them from the frame set's vertex binding (see
+// gpu/device_features.h).
+std::string shaderVariant(const GpuContext& context, const std::string& fileName) {
+  if (context.profile().bufferDeviceAddress) return fileName;
+  if (fileName == "scene.vert") return "scene_no_bda.vert";
+  if (fileName == "shadow.vert") return "shadow_no_bda.vert";
+  return fileName;
+}
+
 Result<VkShaderModule> createShaderModule(GpuContext& context, const std::string& fileName) {
-  auto code = loadSpirv(fileName);
+  auto code = loadSpirv(shaderVariant(context, fileName));
   if (!code) return code.error();
   VkShaderModuleCreateInfo info{
       .sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO,

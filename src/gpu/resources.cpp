@@ -12,7 +12,9 @@ bool isDepthFormat(VkFormat format) {
 Result<Buffer> Buffer::create(GpuContext& context, const BufferDescription& description) {
   SALAMANDER_CHECK(description.size > 0, "buffers must not be empty");
   VkBufferUsageFlags usage = description.usage;
-  if (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  if ((usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) && context.profile().bufferDeviceAddress) {
+    usage |= VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
+  }
   VkBufferCreateInfo info{
       .sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
       .size = description.size,

@@ -1,4 +1,5 @@
 #include "gpu/timestamps.h"
+#include "gpu/device_commands.h"
 
 #include "core/check.h"
 
@@ -59,13 +60,13 @@ void GpuTimer::beginPass(VkCommandBuffer commandBuffer, const std::string& name)
   Slot& data = slots_[current_];
   SALAMANDER_CHECK(data.used < maxPasses_, "more passes than the timer has queries for");
   data.names.push_back(name);
-  vkCmdWriteTimestamp2(commandBuffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, data.pool.get(), data.used * 2);
+  gpu::deviceCommands().writeTimestamp2(commandBuffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, data.pool.get(), data.used * 2);
 }
 
 void GpuTimer::endPass(VkCommandBuffer commandBuffer) {
   if (!enabled_) return;
   Slot& data = slots_[current_];
-  vkCmdWriteTimestamp2(commandBuffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, data.pool.get(), data.used * 2 + 1);
+  gpu::deviceCommands().writeTimestamp2(commandBuffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, data.pool.get(), data.used * 2 + 1);
   ++data.used;
 }
 

@@ -1,4 +1,5 @@
 #include "gpu/upload.h"
+#include "gpu/device_commands.h"
 
 #include <algorithm>
 #include <cstring>
@@ -137,7 +138,7 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
     };
     VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
                                 .pImageMemoryBarriers = &imageBarrier};
-    vkCmdPipelineBarrier2(commandBuffer, &dependency);
+    gpu::deviceCommands().pipelineBarrier2(commandBuffer, &dependency);
   };
 
   // ALL_TRANSFER: the copy writes mip 0 and the blits below write the other mips.
@@ -176,7 +177,7 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
         .pRegions = &region,
         .filter = VK_FILTER_LINEAR,
     };
-    vkCmdBlitImage2(commandBuffer, &blit);
+    gpu::deviceCommands().blitImage2(commandBuffer, &blit);
     width = nextWidth;
     height = nextHeight;
   }

@@ -53,7 +53,8 @@ Status Renderer::initialize(const RendererOptions& options) {
   frameTable_ = gpu::DescriptorTable(context_,
                                      {{shared::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
                                       {shared::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
-                                      {shared::kMaterialsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all}},
+                                      {shared::kMaterialsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
+                                      {shared::kVerticesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
                                      options.framesInFlight, "frame");
   const VkShaderStageFlags shading = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   environmentTable_ = gpu::DescriptorTable(context_,
@@ -96,7 +97,8 @@ Status Renderer::initialize(const RendererOptions& options) {
     frameSlot.lights = std::move(lights).value();
     frameSlot.set = frameTable_.allocate({gpu::bufferWrite(shared::kFrameUniformsBinding, frameSlot.uniforms.handle()),
                                           gpu::bufferWrite(shared::kLightsBinding, frameSlot.lights.handle()),
-                                          gpu::bufferWrite(shared::kMaterialsBinding, scene_.materials.handle())},
+                                          gpu::bufferWrite(shared::kMaterialsBinding, scene_.materials.handle()),
+                                          gpu::bufferWrite(shared::kVerticesBinding, scene_.vertices.handle())},
                                          "frame set " + std::to_string(slot));
     slots_.push_back(std::move(frameSlot));
   }

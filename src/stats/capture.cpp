@@ -29,8 +29,9 @@ bool RenderDocCapture::loaded() {
 }
 
 const char* RenderDocCapture::unsupportedDeviceHint() {
-  return "RenderDoc hides Vulkan 1.3 and bufferDeviceAddress on devices without bufferDeviceAddressCaptureReplay "
-         "(lavapipe is one); capture on a GPU driver that has it";
+  return "under RenderDoc: it presents devices without bufferDeviceAddressCaptureReplay (lavapipe is one) as "
+         "Vulkan 1.2 without buffer device address; Salamander then needs Vulkan 1.2 with VK_KHR_dynamic_rendering, "
+         "VK_KHR_synchronization2, VK_KHR_maintenance4, VK_KHR_copy_commands2 and VK_EXT_extended_dynamic_state";
 }
 
 Result<RenderDocCapture> RenderDocCapture::attach(const std::filesystem::path& outputPath) {

@@ -132,11 +132,11 @@ ShaderCompileReport ShaderCompiler::compileChanged() const {
     const std::filesystem::path temporary = outputDirectory_ / (name + ".spv.reload");
     std::string messages;
     // The flags of cmake/Shaders.cmake, so a reloaded shader is the one the build would have made.
-    int status = run(quoted(glslc_) + " --target-env=vulkan1.3 -O -g -I " + quoted(includeDirectory_) + " -o " +
+    int status = run(quoted(glslc_) + " --target-env=vulkan1.2 -O -g -I " + quoted(includeDirectory_) + " -o " +
                          quoted(temporary) + " " + quoted(source),
                      messages);
     if (status == 0 && !spirvVal_.empty()) {
-      status = run(quoted(spirvVal_) + " --target-env vulkan1.3 --scalar-block-layout " + quoted(temporary), messages);
+      status = run(quoted(spirvVal_) + " --target-env vulkan1.2 --scalar-block-layout " + quoted(temporary), messages);
     }
     if (status == 0) {
       std::filesystem::rename(temporary, output, code);

@@ -8,12 +8,12 @@
    stats::RenderDocCapture), which works on every driver.
 
 RenderDoc 1.24 hides Vulkan 1.3 and bufferDeviceAddress on drivers without
-bufferDeviceAddressCaptureReplay (lavapipe in Mesa 22.3), both of which Salamander requires; there step 1
-cannot run, step 2 still verifies the capture path, and the test reports itself skipped (77) with that
-reason. Any real failure exits 1.
+bufferDeviceAddressCaptureReplay (lavapipe in Mesa 22.3); Salamander then drives the device as Vulkan 1.2
+with extensions and reads vertices from a descriptor (src/gpu/device_features.h), so step 1 runs on
+lavapipe too. Any failure exits 1.
 
 Usage: check_capture.py SALAMANDER_BINARY GPU_TESTS_BINARY OUTPUT_DIRECTORY
-Exit code 77 (ctest SKIP_RETURN_CODE) also when renderdoccmd or the renderdoc module is missing.
+Exit code 77 (ctest SKIP_RETURN_CODE) when renderdoccmd or the renderdoc module is missing.
 """
 import os
 import shutil
@@ -42,10 +42,6 @@ def import_renderdoc():
     return renderdoc
 
 
-class Unsupported(Exception):
-    """RenderDoc cannot host the program on this driver."""
-
-
 def run_captured(arguments, environment=None):
     command = ["renderdoccmd", "capture", "-w", *arguments]
     print("running:", " ".join(command), flush=True)
@@ -67,8 +63,7 @@ def capture_salamander(binary: str, directory: str) -> str:
     result = run_captured(["-c", os.path.join(directory, "cap"), binary, "--headless", "--frames", "2", "--size",
                            "128x72", "--out", os.path.join(directory, "cap.png"), "--capture", rdc])
     if "lacks the required feature" in result.stdout:
-        raise Unsupported("RenderDoc hides features Salamander requires on this driver (Vulkan 1.3 / "
-                          "bufferDeviceAddress: no bufferDeviceAddressCaptureReplay)")
+        raise AssertionError("salamander refused the device RenderDoc presents")
     if "not running under RenderDoc" in result.stdout:
         raise AssertionError("salamander did not find RenderDoc although renderdoccmd launched it")
     if result.returncode != 0:
@@ -146,22 +141,17 @@ def main() -> int:
         print(f"SKIPPED: the renderdoc Python module is missing (Debian: python3-renderdoc, for {sys.executable})")
         return SKIP
     clean(directory)
-    unsupported = None
     rd.InitialiseReplay(rd.GlobalEnvironment(), [])
     try:
-        try:
-            inspect(rd, capture_salamander(salamander, directory))
-            print("OK: salamander's capture has every pass label and G-buffer image")
-        except Unsupported as reason:
-            unsupported = str(reason)
-            print("NOTE:", unsupported, flush=True)
+        inspect(rd, capture_salamander(salamander, directory))
+        print("OK: salamander's capture has every pass label and G-buffer image")
         inspect(rd, capture_synthetic(gpu_tests, directory))
         print("OK: the capture path (stats::RenderDocCapture) records every pass label and image name")
+    except AssertionError as failure:
+        print("FAILED:", failure, flush=True)
+        return 1
     finally:
         rd.ShutdownReplay()
-    if unsupported:
-        print(f"SKIPPED (salamander itself): {unsupported}")
-        return SKIP
     return 0
 
 

@@ -1,4 +1,5 @@
 #include "passes/common/recording.h"
+#include "gpu/device_commands.h"
 
 #include "shared/bindings.h"
 
@@ -39,16 +40,16 @@ void beginRendering(VkCommandBuffer commandBuffer, VkExtent2D extent, const std:
       .pColorAttachments = colorInfos.data(),
       .pDepthAttachment = depth ? &depthInfo : nullptr,
   };
-  vkCmdBeginRendering(commandBuffer, &rendering);
+  gpu::deviceCommands().beginRendering(commandBuffer, &rendering);
   const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, extent};
   vkCmdSetViewport(commandBuffer, 0, 1, &viewport);
   vkCmdSetScissor(commandBuffer, 0, 1, &scissor);
-  vkCmdSetCullMode(commandBuffer, VK_CULL_MODE_NONE);
-  vkCmdSetFrontFace(commandBuffer, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+  gpu::deviceCommands().setCullMode(commandBuffer, VK_CULL_MODE_NONE);
+  gpu::deviceCommands().setFrontFace(commandBuffer, VK_FRONT_FACE_COUNTER_CLOCKWISE);
 }
 
-void endRendering(VkCommandBuffer commandBuffer) { vkCmdEndRendering(commandBuffer); }
+void endRendering(VkCommandBuffer commandBuffer) { gpu::deviceCommands().endRendering(commandBuffer); }
 
 void drawScene(VkCommandBuffer commandBuffer, VkPipelineLayout layout, const upload::GpuScene& scene,
                std::span<const upload::GpuDraw* const> draws, MaterialBinding materials, std::uint32_t cascadeIndex) {
@@ -59,9 +60,9 @@ void drawScene(VkCommandBuffer commandBuffer, VkPipelineLayout layout, const upl
   VkFrontFace frontFace = VK_FRONT_FACE_MAX_ENUM;
   for (const upload::GpuDraw* draw : draws) {
     const VkCullModeFlags wantedCull = draw->doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
-    if (wantedCull != cullMode) vkCmdSetCullMode(commandBuffer, cullMode = wantedCull);
+    if (wantedCull != cullMode) gpu::deviceCommands().setCullMode(commandBuffer, cullMode = wantedCull);
     const VkFrontFace wantedFront = draw->mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    if (wantedFront != frontFace) vkCmdSetFrontFace(commandBuffer, frontFace = wantedFront);
+    if (wantedFront != frontFace) gpu::deviceCommands().setFrontFace(commandBuffer, frontFace = wantedFront);
     if (materials == MaterialBinding::Textures && draw->material != boundMaterial) {
       boundMaterial = draw->material;
       VkDescriptorSet set = scene.materialSets[draw->material];

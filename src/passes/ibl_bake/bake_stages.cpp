@@ -1,4 +1,5 @@
 #include "passes/ibl_bake/bake_stages.h"
+#include "gpu/device_commands.h"
 
 #include <algorithm>
 #include <string>
@@ -143,7 +144,7 @@ void blitMip(VkCommandBuffer commandBuffer, const gpu::Image& image, std::uint32
       .pRegions = &region,
       .filter = VK_FILTER_LINEAR,
   };
-  vkCmdBlitImage2(commandBuffer, &blit);
+  gpu::deviceCommands().blitImage2(commandBuffer, &blit);
 }
 
 std::vector<frame::ImageHandle> importMips(frame::RenderGraph& graph, const gpu::Image& image,

@@ -1,14 +1,3 @@
 #version 460
-// Shadow cascades: positions into the cascade's light view-projection (push constant picks the cascade).
-#include "lib/scene_vertex.glsl"
-#include "lib/frame.glsl"
-
-layout(location = 3) out vec4 outUv;
-layout(location = 4) out vec4 outColor;
-
-void main() {
-  Vertex vertex = pullVertex();
-  outUv = vec4(vertex.uv0x, vertex.uv0y, vertex.uv1);
-  outColor = vertex.color;
-  gl_Position = frame.cascadeViewProjection[draw.cascadeIndex] * (draw.model * vec4(vertex.position, 1.0));
-}
+// The shadow vertex stage, vertices pulled through their buffer device address.
+#include "shadow_stage.glsl"
