@@ -5,7 +5,10 @@
 # .gpu/env.sh has been sourced. Every configuration writes OUT_DIR/results/<name>.json (report) and
 # <name>.benchmark.json (Google Benchmark format) and its stdout to <name>.txt; results are packed
 # into OUT_DIR/results.tgz (the device returns at most 8 files) and a summary table is printed last.
-# SET picks a group: main (default), quick, profile.
+# SET picks a group: main (default), quick, profile, draco. `draco` uses the Draco/WebP Sponza
+# (.gpu/assets/sponza_cd.glb, 4 MB, 512-px textures like Granite's run in ../shared/device/README.md) with
+# BenchCamera's pose given explicitly, for when the decoded Sponza does not fit the 64 MiB carry limit; it
+# also renders one image in each device profile (src/gpu/device_features.h) and compares them.
 set -uo pipefail
 out=${1:?usage: run_gpu_bench.sh OUT_DIR [SET]}
 set_name=${2:-main}
@@ -29,7 +32,45 @@ sponza_run() {  # sponza_run NAME SIZE LIGHTS PATH [FRAMES]
     --warmup "${6:-10}"
 }
 
+draco_camera="eye=-11,2,-0.3;target=-10,2,-0.3;fov=57.29578;near=0.1;far=100"  # BenchCamera's node
+draco_run() {  # draco_run NAME SIZE LIGHTS PATH FRAMES WARMUP [ARGS...]
+  local name=$1 size=$2 lights=$3 path=$4 frames=$5 warmup=$6; shift 6
+  run "$name" .gpu/assets/sponza_cd.glb --camera "$draco_camera" --size "$size" --lights "$lights" \
+    --lighting "$path" --frames "$frames" --warmup "$warmup" "$@"
+}
+
+# One image per device profile and material sampling path (passes/common/material_pipeline.h), for comparison.
+draco_images() {
+  for variant in core vulkan12-no-bda explicit-gradients; do
+    SALAMANDER_DEVICE_PROFILE=$([ $variant = vulkan12-no-bda ] && echo $variant) \
+      SALAMANDER_HELPER_INVOCATIONS=$([ $variant = explicit-gradients ] && echo untrusted) \
+      "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 \
+      --out "$out/results/image-$variant.png" > "$out/results/image-$variant.txt" 2>&1
+    echo "image $variant rc=$?"
+  done
+  cmp "$out/results/image-core.png" "$out/results/image-vulkan12-no-bda.png" && echo "profiles: identical images"
+}
+
 case "$set_name" in
+  draco)
+    draco_run draco-4k-1024-compute 3840x2160 1024 compute 200 10
+    draco_run draco-4k-1024-fragment 3840x2160 1024 fragment 8 2
+    draco_run draco-4k-1-compute 3840x2160 1 compute 200 10
+    draco_run draco-1080p-1024-compute 1920x1080 1024 compute 200 10
+    for variant in implicit untex; do
+      [ -d ".gpu/bin/shaders-$variant" ] && SALAMANDER_SHADER_DIR=".gpu/bin/shaders-$variant" \
+        draco_run "draco-4k-1024-compute-gbuffer-$variant" 3840x2160 1024 compute 100 10
+    done
+    SALAMANDER_DEVICE_PROFILE=vulkan12-no-bda draco_run draco-4k-1024-compute-vulkan12-no-bda 3840x2160 1024 compute 100 10
+    SALAMANDER_HELPER_INVOCATIONS=untrusted draco_run draco-4k-1024-compute-explicit-gradients 3840x2160 1024 compute 100 10
+    draco_images
+    ;;
+  draco-check)  # the fast-path checks only: default, explicit gradients, the 1.2 profile, and the images
+    draco_run draco-4k-1024-compute 3840x2160 1024 compute 200 10
+    SALAMANDER_HELPER_INVOCATIONS=untrusted draco_run draco-4k-1024-compute-explicit-gradients 3840x2160 1024 compute 100 10
+    SALAMANDER_DEVICE_PROFILE=vulkan12-no-bda draco_run draco-4k-1024-compute-vulkan12-no-bda 3840x2160 1024 compute 100 10
+    draco_images
+    ;;
   quick)
     sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 100
     sponza_run sponza-4k-1024-fragment 3840x2160 1024 fragment 8 2

@@ -1,12 +1,14 @@
 // Material evaluation shared by the G-buffer, prepass (alpha mask) and forward passes: set 1 holds one
 // material's five textures (lavapipe has no descriptor indexing).
 //
-// Every material texture is sampled with explicit gradients (textureGrad). The gradients are taken once,
-// of the interpolated texture coordinates only, in uniform control flow before any discard
-// (materialCoordinates()), and the KHR_texture_transform is applied to them afterwards. Why: implicit
-// derivatives of a uv that went through the material table are wrong on lavapipe, whose helper
-// invocations read zeros from storage buffers (a 2x2 quad straddling a triangle edge then picks a tiny
-// mip: speckles and diagonal seams), and derivatives after a discard are undefined in Vulkan.
+// Material textures are sampled through sampleMaterialTexture(). Where the driver's helper invocations
+// read storage buffers correctly, with implicit derivatives (texture()): the fastest (explicit gradients
+// cost the H100's G-buffer pass 22%, docs/PERF.md). Where they do not (lavapipe: its helper invocations
+// read zeros from storage buffers, so the uv of a 2x2 quad straddling a triangle edge, which went through
+// the material table's texture transform, is wrong there and picks a tiny mip: speckles and diagonal
+// seams), with explicit gradients (textureGrad): taken once, of the interpolated texture coordinates
+// only, in uniform control flow before any discard (materialCoordinates()), and carried through the
+// KHR_texture_transform. The choice is the specialization constant below (passes/common/material_pipeline.h).
 #ifndef SALAMANDER_MATERIAL_GLSL
 #define SALAMANDER_MATERIAL_GLSL
 
@@ -18,6 +20,9 @@ layout(set = 1, binding = 1) uniform sampler2D metallicRoughnessTexture;
 layout(set = 1, binding = 2) uniform sampler2D normalTexture;
 layout(set = 1, binding = 3) uniform sampler2D occlusionTexture;
 layout(set = 1, binding = 4) uniform sampler2D emissiveTexture;
+
+// constant_id 0 of the geometry passes' pipelines: true where helper invocations cannot be trusted.
+layout(constant_id = 0) const bool kExplicitMaterialGradients = true;
 
 // Both texture coordinate sets with their screen-space gradients.
 struct MaterialCoordinates {
@@ -59,6 +64,7 @@ SlotCoordinate slotCoordinate(MaterialData material, uint slot, MaterialCoordina
 
 vec4 sampleMaterialTexture(sampler2D image, MaterialData material, uint slot, MaterialCoordinates coordinates) {
   SlotCoordinate coordinate = slotCoordinate(material, slot, coordinates);
+  if (!kExplicitMaterialGradients) return texture(image, coordinate.uv);
   return textureGrad(image, coordinate.uv, coordinate.ddx, coordinate.ddy);
 }
 

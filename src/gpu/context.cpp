@@ -3,6 +3,7 @@
 #include "gpu/device_features.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 
 #include "core/check.h"
@@ -238,6 +239,11 @@ Status GpuContext::initialize(const ContextOptions& options) {
   vkGetPhysicalDeviceProperties2(physicalDevice_, &properties2);
   capabilities_.driverName = std::string(driver.driverName) + " " + driver.driverInfo;
   capabilities_.isLavapipe = driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE;
+  // SALAMANDER_HELPER_INVOCATIONS=untrusted forces the lavapipe-safe material sampling anywhere (to compare
+  // both on a driver where the fast path is the default).
+  const char* helpers = std::getenv("SALAMANDER_HELPER_INVOCATIONS");
+  capabilities_.helperInvocationsReadStorage =
+      !capabilities_.isLavapipe && !(helpers != nullptr && std::string(helpers) == "untrusted");
 
   FeatureChain enabled(profile_.core13);
   enableFeatures(physicalDevice_, profile_, enabled);

@@ -55,6 +55,10 @@ struct DeviceCapabilities {
   std::string driverName;        // VkPhysicalDeviceDriverProperties::driverName + driverInfo
   std::uint32_t apiVersion = 0;
   bool isLavapipe = false;
+  // Helper invocations (the extra lanes of a 2x2 quad on a triangle's edge) read storage buffers correctly.
+  // False on lavapipe (Mesa 22.3), whose helper invocations read zeros: the material shaders then use
+  // explicit gradients (shaders/lib/material.glsl).
+  bool helperInvocationsReadStorage = true;
 };
 
 class GpuContext {

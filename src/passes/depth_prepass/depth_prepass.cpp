@@ -1,5 +1,6 @@
 #include "passes/depth_prepass/depth_prepass.h"
 
+#include "passes/common/material_pipeline.h"
 #include "passes/common/recording.h"
 #include "shared/bindings.h"
 
@@ -23,6 +24,7 @@ Result<DepthPrepass> DepthPrepass::create(gpu::GpuContext& context, const Shared
   pass.opaquePipeline_ = std::move(opaque).value();
   description.name = "depth prepass (alpha mask)";
   description.fragmentShader = "depth_mask.frag";
+  description.specialization = materialSpecialization(context);
   auto mask = gpu::createGraphicsPipeline(context, description);
   if (!mask) return mask.error();
   pass.maskPipeline_ = std::move(mask).value();

@@ -1,5 +1,6 @@
 #include "passes/forward_blend/forward_pass.h"
 
+#include "passes/common/material_pipeline.h"
 #include "passes/common/recording.h"
 #include "shared/bindings.h"
 
@@ -18,7 +19,8 @@ Result<ForwardBlendPass> ForwardBlendPass::create(gpu::GpuContext& context, cons
                                                         .depthTest = true,
                                                         .depthWrite = false,
                                                         .depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL,
-                                                        .alphaBlend = true});
+                                                        .alphaBlend = true,
+                                                        .specialization = materialSpecialization(context)});
   if (!pipeline) return pipeline.error();
   pass.pipeline_ = std::move(pipeline).value();
   return pass;

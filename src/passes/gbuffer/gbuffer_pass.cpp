@@ -1,5 +1,6 @@
 #include "passes/gbuffer/gbuffer_pass.h"
 
+#include "passes/common/material_pipeline.h"
 #include "passes/common/recording.h"
 #include "shared/bindings.h"
 
@@ -19,7 +20,8 @@ Result<GBufferPass> GBufferPass::create(gpu::GpuContext& context, const SharedLa
                 .depthFormat = VK_FORMAT_D32_SFLOAT,
                 .depthTest = true,
                 .depthWrite = false,
-                .depthCompare = VK_COMPARE_OP_EQUAL});
+                .depthCompare = VK_COMPARE_OP_EQUAL,
+                .specialization = materialSpecialization(context)});
   if (!pipeline) return pipeline.error();
   pass.pipeline_ = std::move(pipeline).value();
   return pass;

@@ -1,5 +1,6 @@
 #include "passes/shadow/shadow_pass.h"
 
+#include "passes/common/material_pipeline.h"
 #include "passes/common/recording.h"
 #include "shared/bindings.h"
 
@@ -25,6 +26,7 @@ Result<ShadowPass> ShadowPass::create(gpu::GpuContext& context, const SharedLayo
   pass.opaquePipeline_ = std::move(opaque).value();
   description.name = "shadow (alpha mask)";
   description.fragmentShader = "depth_mask.frag";
+  description.specialization = materialSpecialization(context);
   auto mask = gpu::createGraphicsPipeline(context, description);
   if (!mask) return mask.error();
   pass.maskPipeline_ = std::move(mask).value();
