@@ -86,7 +86,7 @@ int runBench(gpu::GpuContext& context, const Options& options) {
     log::error("{}", camera.error().message);
     return 1;
   }
-  const renderer::RenderSettings settings = initialSettings(options, **scene);
+  const renderer::RenderSettings settings = initialSettings(options, **scene, context.capabilities());
   auto session = output::HeadlessSession::create(
       context, (*scene)->gpu, (*scene)->environment,
       {.extent = {options.width, options.height},
@@ -121,7 +121,8 @@ int runBench(gpu::GpuContext& context, const Options& options) {
                          .scene = scene->get(),
                          .frames = &headless.statistics(),
                          .lightCount = headless.renderer().lightCount(),
-                         .renderTargetBytes = headless.renderer().renderTargetBytes()};
+                         .renderTargetBytes = headless.renderer().renderTargetBytes(),
+                         .lightingPath = lighting};
   std::printf("%s", formatReport(report).c_str());
   std::printf("  CPU thread time per frame: %.3f ms\n", cpuThreadMsPerFrame);
   if (options.statsPath.empty()) return 0;

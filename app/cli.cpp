@@ -78,7 +78,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
                        "camera: a scene camera's NAME or INDEX, or \"eye=x,y,z;target=x,y,z;fov=deg[;near=n;far=f]\"");
     command.add_option("--lights", options.extraLights, "add N point lights placed deterministically (seeded)");
     command.add_option("--light-seed", options.lightSeed, "seed for --lights placement (default 1)");
-    command.add_option("--lighting", lighting, "lighting path: fragment (the seed's full-screen pass) or compute (tiled)");
+    command.add_option("--lighting", lighting, "lighting path: fragment (the seed's full-screen pass) or compute (tiled); default compute, fragment on lavapipe");
     command.add_option("--stats", options.statsPath, "write per-pass GPU timings, memory and load times as JSON");
     command.add_flag("--validation", options.validation, "enable VK_LAYER_KHRONOS_validation");
     command.add_option("--gpu", options.gpuName, "prefer the Vulkan device whose name contains this text");
@@ -166,6 +166,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   }
   if (vsync != "on" && vsync != "off") return fail("--vsync " + vsync + ": expected on or off");
   options.vsync = vsync == "on";
+  options.lightingGiven = app.count("--lighting") > 0 || (bench->parsed() && bench->count("--lighting") > 0);
   if (lighting == "fragment") {
     options.settings.lighting = renderer::LightingPath::Fragment;
   } else if (lighting == "compute") {

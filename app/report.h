@@ -18,6 +18,7 @@ struct RunReport {
   const stats::FrameStatistics* frames = nullptr;
   std::size_t lightCount = 0;
   unsigned long long renderTargetBytes = 0;
+  const char* lightingPath = "compute";  // "compute" or "fragment", as rendered
 };
 
 std::string formatReport(const RunReport& report);

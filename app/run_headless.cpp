@@ -36,7 +36,7 @@ Result<Prepared> prepare(gpu::GpuContext& context, const Options& options) {
   auto camera = initialCamera(options, prepared.scene->cpu);
   if (!camera) return camera.error();
   prepared.camera = *camera;
-  prepared.settings = initialSettings(options, *prepared.scene);
+  prepared.settings = initialSettings(options, *prepared.scene, context.capabilities());
   auto session = output::HeadlessSession::create(
       context, prepared.scene->gpu, prepared.scene->environment,
       {.extent = {options.width, options.height},
@@ -54,7 +54,8 @@ RunReport reportOf(const gpu::GpuContext& context, const Options& options, Prepa
           .scene = prepared.scene.get(),
           .frames = &prepared.session->statistics(),
           .lightCount = prepared.session->renderer().lightCount(),
-          .renderTargetBytes = prepared.session->renderer().renderTargetBytes()};
+          .renderTargetBytes = prepared.session->renderer().renderTargetBytes(),
+          .lightingPath = prepared.settings.lighting == renderer::LightingPath::Compute ? "compute" : "fragment"};
 }
 
 int finish(const gpu::GpuContext& context, const Options& options, Prepared& prepared) {

@@ -64,8 +64,12 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
   return loaded;
 }
 
-renderer::RenderSettings initialSettings(const Options& options, const LoadedScene& scene) {
+renderer::RenderSettings initialSettings(const Options& options, const LoadedScene& scene,
+                                         const gpu::DeviceCapabilities& device) {
   renderer::RenderSettings settings = options.settings;
+  if (!options.lightingGiven) {
+    settings.lighting = device.isLavapipe ? renderer::LightingPath::Fragment : renderer::LightingPath::Compute;
+  }
   if (options.sun) {
     settings.sun = *options.sun;
   } else {

@@ -38,6 +38,9 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
 
 // The render settings a run starts with: the CLI's, plus the scene's sun (its first directional light)
 // unless --sun was given, and the built-in scene's exposure.
-renderer::RenderSettings initialSettings(const Options& options, const LoadedScene& scene);
+// `device` picks the lighting path where --lighting is not given: tiled compute, except on lavapipe,
+// whose compute path grows the host by ~0.8 MiB a frame (a driver issue, docs/PERF.md): fragment there.
+renderer::RenderSettings initialSettings(const Options& options, const LoadedScene& scene,
+                                         const gpu::DeviceCapabilities& device);
 
 }  // namespace salamander::app

@@ -34,7 +34,7 @@ Result<renderer::CameraState> startCamera(const Options& options, const scene::C
 WindowApp::WindowApp(const Options& options, output::Window& window, gpu::GpuContext& context, LoadedScene& scene,
                      ui::WindowSession& session, renderer::CameraState camera)
     : options_(options), window_(window), context_(context), scene_(scene), session_(session),
-      settings_(initialSettings(options, scene)), vsync_(options.vsync) {
+      settings_(initialSettings(options, scene, context.capabilities())), vsync_(options.vsync) {
   camera_.reset(camera, scene.cpu.bounds);
   capture_ = attachCapture(options);
   captureFrame_ = options.frames ? std::min<std::uint64_t>(options.frames, kDefaultCaptureFrame) - 1 : kDefaultCaptureFrame;
