@@ -89,7 +89,7 @@ class AssetChecksTest : public GpuTest {
     return std::move(loaded).value();
   }
   TestRender prepare(const scene::CpuScene& scene, VkExtent2D extent) {
-    return prepareRender(context(), scene, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+    return prepareRender(context(), scene, testSky(),
                          extent);
   }
   // One render of `scene` (uploaded just for it).

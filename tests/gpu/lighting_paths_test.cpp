@@ -2,7 +2,8 @@
 // render the default scene with 64 extra lights to the same image on lavapipe, validation on. Compared
 // as the app shows it: tone-mapped (Khronos PBR Neutral, the default) into an 8-bit sRGB target; the
 // mean absolute difference must stay under one code value (1/255) per channel. The light-count view
-// shows that the compute path really culls (tiles see fewer lights than the frame has).
+// shows that the compute path really culls (tiles see fewer lights than the frame has). The same fixture
+// checks that the two G-buffer normal encodings (lib/packing.glsl) render alike.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +25,7 @@ class LightingPathsTest : public GpuTest {
   void SetUp() override {
     GpuTest::SetUp();
     scene_ = scene::makeDefaultScene();
-    render_ = prepareRender(context(), scene_, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+    render_ = prepareRender(context(), scene_, testSky(),
                             kExtent, VK_FORMAT_R8G8B8A8_SRGB);
     ASSERT_TRUE(render_.session);
     render_.session->renderer().setExtraLights(kExtraLights, 1);
@@ -96,6 +97,31 @@ TEST_F(LightingPathsTest, LightCountViewShowsPerTileCulling) {
     if (delta > 8) ++differing;
   }
   EXPECT_GT(differing, kExtent.width / 4) << "tiles should see fewer lights than the frame's " << frameLights;
+}
+
+// Octahedral with 16 bits a coordinate (default) and the seed's n * 0.5 + 0.5 in 8 bits a component
+// (--normal-encoding seed) decode to the same normals: the scene, lit and in the normal view, differs by
+// less than one code value on average. (What the finer rounding buys shows on smooth metals:
+// docs/FIDELITY.md, NormalTangentTest.)
+TEST_F(LightingPathsTest, BothNormalEncodingsGiveTheSameImage) {
+  for (std::uint32_t view : {shared::kViewFinal, shared::kViewNormal}) {
+    SCOPED_TRACE(view);
+    renderer::RenderSettings settings;
+    settings.exposureEv = -2.0f;
+    settings.debugView = view;
+    settings.octahedralNormals = true;
+    const output::ReadbackImage octahedral = render_.session->render(2, camera_, settings);
+    settings.octahedralNormals = false;
+    const output::ReadbackImage seed = render_.session->render(2, camera_, settings);
+    ASSERT_EQ(octahedral.rgba8.size(), seed.rgba8.size());
+    double sum = 0.0;
+    for (std::size_t index = 0; index < seed.rgba8.size(); ++index) {
+      if (index % 4 != 3) sum += std::abs(int(octahedral.rgba8[index]) - int(seed.rgba8[index]));
+    }
+    const double difference = sum / (double(kExtent.width) * kExtent.height * 3.0);
+    std::printf("view %u: mean |octahedral - seed| %.4f / 255\n", view, difference);
+    EXPECT_LT(difference, 1.0);
+  }
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ class LongRunTest : public GpuTest {
     GpuTest::SetUp();
     if (HasFatalFailure()) return;
     scene_ = scene::makeDefaultScene();
-    render_ = prepareRender(context(), scene_, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+    render_ = prepareRender(context(), scene_, testSky(),
                             kExtentA, VK_FORMAT_R8G8B8A8_SRGB);
     base_ = renderer::fromSceneCamera(scene_.cameras.front(), scene_.bounds);
   }

@@ -48,7 +48,7 @@ class SynchronizationValidationTest : public GpuTest {
   void renderEveryVariant(const scene::CpuScene& scene, VkExtent2D extent, VkFormat format) {
     const auto start = Clock::now();
     Counts before = counts();
-    TestRender render = prepareRender(context(), scene, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+    TestRender render = prepareRender(context(), scene, testSky(),
                                       extent, format);
     ASSERT_TRUE(render.session);
     expectNoNewMessages(before, "upload and IBL bake");

@@ -79,7 +79,7 @@ SceneOnGpu uploadDefaultScene(gpu::GpuContext& context) {
   auto uploaded = upload::GpuScene::upload(context, scene.cpu);
   EXPECT_TRUE(uploaded.ok());
   if (uploaded) scene.gpu = std::make_unique<upload::GpuScene>(std::move(uploaded).value());
-  auto baked = passes::bakeEnvironment(context, scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))),
+  auto baked = passes::bakeEnvironment(context, testSky(),
                                        fastEnvironmentSettings());
   EXPECT_TRUE(baked.ok());
   if (baked) scene.environment = std::make_unique<passes::Environment>(std::move(baked).value());

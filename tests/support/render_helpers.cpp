@@ -49,6 +49,8 @@ glm::vec3 pixelFromSrgb(const output::ReadbackImage& image, std::uint32_t x, std
           output::srgbToLinear(image.rgba8[index + 2] / 255.0f)};
 }
 
+scene::HdrImage testSky() { return scene::makeProceduralSky(glm::normalize(glm::vec3(0.4f, 0.6f, 0.5f))); }
+
 void saveForInspection(const output::ReadbackImage& image, const std::string& name) {
   std::vector<std::uint8_t> bytes = image.rgba8;
   if (bytes.empty()) {

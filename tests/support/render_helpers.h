@@ -29,6 +29,9 @@ TestRender prepareRender(gpu::GpuContext& context, const scene::CpuScene& scene,
                          VkExtent2D extent, VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT,
                          const passes::EnvironmentSettings& environment = fastEnvironmentSettings());
 
+// The procedural sky most tests light their scenes with (sun towards (0.4, 0.6, 0.5)).
+scene::HdrImage testSky();
+
 // Linear RGB of a float readback at pixel (x, y).
 glm::vec3 pixelLinear(const output::ReadbackImage& image, std::uint32_t x, std::uint32_t y);
 // Linear RGB of an 8-bit sRGB readback at pixel (x, y).
