@@ -19,7 +19,7 @@
 
 #include "core/log.h"
 #include "scene/gltf_internal.h"
-#include "scene/jpeg_check.h"
+#include "scene/image_guards.h"
 
 namespace salamander::scene::gltf {
 namespace {
@@ -90,6 +90,7 @@ std::optional<Image> decode(EncodedImage& encoded, std::string& problem) {
       problem = *jpegProblem;
       return std::nullopt;
     }
+    if (auto cleaned = pngWithoutEmptyDataChunks(encoded.bytes)) encoded.bytes = std::move(*cleaned);
     int channels = 0;
     stbi_uc* pixels = stbi_load_from_memory(encoded.bytes.data(), static_cast<int>(encoded.bytes.size()), &width,
                                             &height, &channels, 4);
