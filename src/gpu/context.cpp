@@ -85,18 +85,6 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
   return VK_FALSE;
 }
 
-bool hasExtension(const std::vector<VkExtensionProperties>& extensions, const char* name) {
-  return std::any_of(extensions.begin(), extensions.end(),
-                     [&](const VkExtensionProperties& extension) { return std::strcmp(extension.extensionName, name) == 0; });
-}
-
-std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device) {
-  std::uint32_t count = 0;
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
-  std::vector<VkExtensionProperties> extensions(count);
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
-  return extensions;
-}
 
 }  // namespace
 
@@ -246,7 +234,7 @@ Status GpuContext::initialize(const ContextOptions& options) {
       !capabilities_.isLavapipe && !(helpers != nullptr && std::string(helpers) == "untrusted");
 
   FeatureChain enabled(profile_.core13);
-  enableFeatures(physicalDevice_, profile_, enabled);
+  enableFeatures(supported, profile_, enabled);
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queueInfo{
       .sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO,

@@ -1,5 +1,6 @@
 #include "gpu/device_features.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -7,23 +8,28 @@
 namespace salamander::gpu {
 namespace {
 
-bool hasExtension(VkPhysicalDevice device, const char* name) {
-  std::uint32_t count = 0;
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
-  std::vector<VkExtensionProperties> extensions(count);
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
-  for (const VkExtensionProperties& extension : extensions) {
-    if (std::strcmp(extension.extensionName, name) == 0) return true;
-  }
-  return false;
+// The value of SALAMANDER_DEVICE_PROFILE, empty when unset.
+std::string requestedProfile() {
+  const char* requested = std::getenv("SALAMANDER_DEVICE_PROFILE");
+  return requested != nullptr ? requested : "";
 }
 
 }  // namespace
 
-bool vulkan12Requested() {
-  const char* requested = std::getenv("SALAMANDER_DEVICE_PROFILE");
-  return requested != nullptr && std::string(requested).rfind("vulkan12", 0) == 0;
+std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device) {
+  std::uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+  return extensions;
 }
+
+bool hasExtension(const std::vector<VkExtensionProperties>& extensions, const char* name) {
+  return std::any_of(extensions.begin(), extensions.end(),
+                     [&](const VkExtensionProperties& extension) { return std::strcmp(extension.extensionName, name) == 0; });
+}
+
+bool vulkan12Requested() { return requestedProfile().rfind("vulkan12", 0) == 0; }
 
 FeatureChain::FeatureChain(bool core13) {
   features.pNext = &vulkan12;
@@ -40,8 +46,7 @@ FeatureChain::FeatureChain(bool core13) {
 Result<DeviceProfile> chooseDeviceProfile(VkPhysicalDevice device) {
   VkPhysicalDeviceProperties properties;
   vkGetPhysicalDeviceProperties(device, &properties);
-  const char* requested = std::getenv("SALAMANDER_DEVICE_PROFILE");
-  const std::string forced = requested ? requested : "";
+  const std::string forced = requestedProfile();
   if (!forced.empty() && forced != "vulkan12" && forced != "no-bda" && forced != "vulkan12-no-bda") {
     return makeError("SALAMANDER_DEVICE_PROFILE={}: expected vulkan12, no-bda or vulkan12-no-bda", forced);
   }
@@ -52,8 +57,9 @@ Result<DeviceProfile> chooseDeviceProfile(VkPhysicalDevice device) {
   };
   if (properties.apiVersion < VK_API_VERSION_1_2) return missing("Vulkan 1.2 (1.3 preferred)");
   if (!profile.core13) {
+    const std::vector<VkExtensionProperties> available = deviceExtensions(device);
     for (const char* extension : kVulkan12Extensions) {
-      if (!hasExtension(device, extension)) return missing(std::string("Vulkan 1.3 or ") + extension);
+      if (!hasExtension(available, extension)) return missing(std::string("Vulkan 1.3 or ") + extension);
     }
   }
   FeatureChain supported(profile.core13);
@@ -75,9 +81,7 @@ Result<DeviceProfile> chooseDeviceProfile(VkPhysicalDevice device) {
   return profile;
 }
 
-void enableFeatures(VkPhysicalDevice device, const DeviceProfile& profile, FeatureChain& enabled) {
-  FeatureChain supported(profile.core13);
-  vkGetPhysicalDeviceFeatures2(device, &supported.features);
+void enableFeatures(const FeatureChain& supported, const DeviceProfile& profile, FeatureChain& enabled) {
   if (profile.core13) {
     enabled.vulkan13.dynamicRendering = VK_TRUE;
     enabled.vulkan13.synchronization2 = VK_TRUE;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -50,6 +51,9 @@ struct FeatureChain {
       .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_FEATURES_EXT};
 };
 
+std::vector<VkExtensionProperties> deviceExtensions(VkPhysicalDevice device);
+bool hasExtension(const std::vector<VkExtensionProperties>& extensions, const char* name);
+
 // SALAMANDER_DEVICE_PROFILE asks for the Vulkan 1.2 profile: the instance is then created for Vulkan 1.2 as
 // well, as an application written for 1.2 would be (the extensions are then not "promoted" ones).
 bool vulkan12Requested();
@@ -57,7 +61,8 @@ bool vulkan12Requested();
 // The profile for `device` (SALAMANDER_DEVICE_PROFILE applied), or an error naming what is missing.
 Result<DeviceProfile> chooseDeviceProfile(VkPhysicalDevice device);
 
-// Fills `enabled` (built for profile.core13) with what Salamander turns on, given what `device` supports.
-void enableFeatures(VkPhysicalDevice device, const DeviceProfile& profile, FeatureChain& enabled);
+// Fills `enabled` with what Salamander turns on, given what the device supports (`supported`, queried with
+// a chain built for the same profile).
+void enableFeatures(const FeatureChain& supported, const DeviceProfile& profile, FeatureChain& enabled);
 
 }  // namespace salamander::gpu
