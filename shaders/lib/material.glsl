@@ -1,9 +1,9 @@
 // Material evaluation shared by the G-buffer, prepass (alpha mask) and forward passes: set 1 holds one
 // material's five textures (lavapipe has no descriptor indexing).
 //
-// Material textures are sampled through sampleMaterialTexture(). Where the driver's helper invocations
-// read storage buffers correctly, with implicit derivatives (texture()): the fastest (explicit gradients
-// cost the H100's G-buffer pass 22%, docs/PERF.md). Where they do not (lavapipe: its helper invocations
+// Material textures are sampled through sampleSlot() (sampleMaterialTexture() for a slot). Where the
+// driver's helper invocations read storage buffers correctly, with implicit derivatives (texture()): the
+// fastest (explicit gradients cost the H100's G-buffer pass 22%, docs/PERF.md). Where they do not (lavapipe: its helper invocations
 // read zeros from storage buffers, so the uv of a 2x2 quad straddling a triangle edge, which went through
 // the material table's texture transform, is wrong there and picks a tiny mip: speckles and diagonal
 // seams), with explicit gradients (textureGrad): taken once, of the interpolated texture coordinates
@@ -62,10 +62,13 @@ SlotCoordinate slotCoordinate(MaterialData material, uint slot, MaterialCoordina
   return result;
 }
 
-vec4 sampleMaterialTexture(sampler2D image, MaterialData material, uint slot, MaterialCoordinates coordinates) {
-  SlotCoordinate coordinate = slotCoordinate(material, slot, coordinates);
+vec4 sampleSlot(sampler2D image, SlotCoordinate coordinate) {
   if (!kExplicitMaterialGradients) return texture(image, coordinate.uv);
   return textureGrad(image, coordinate.uv, coordinate.ddx, coordinate.ddy);
+}
+
+vec4 sampleMaterialTexture(sampler2D image, MaterialData material, uint slot, MaterialCoordinates coordinates) {
+  return sampleSlot(image, slotCoordinate(material, slot, coordinates));
 }
 
 vec4 materialBaseColor(MaterialData material, MaterialCoordinates coordinates, vec4 vertexColor) {

@@ -50,7 +50,7 @@ void main() {
   vec3 normal = normalize(inNormal);
   if ((material.textureFlags & kHasNormalTexture) != 0u) {
     SlotCoordinate normalCoordinate = slotCoordinate(material, 2u, coordinates);
-    vec3 tangentNormal = sampleMaterialTexture(normalTexture, material, 2u, coordinates).xyz * 2.0 - 1.0;
+    vec3 tangentNormal = sampleSlot(normalTexture, normalCoordinate).xyz * 2.0 - 1.0;
     tangentNormal.xy *= material.normalScale;
     mat3 tbn;
     if (dot(inTangent.xyz, inTangent.xyz) > 1e-8) {
