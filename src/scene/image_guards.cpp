@@ -68,11 +68,6 @@ std::optional<std::string> jpegStructureProblem(std::span<const std::uint8_t> by
 std::optional<std::vector<std::uint8_t>> pngWithoutEmptyDataChunks(std::span<const std::uint8_t> bytes) {
   static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   if (bytes.size() < 8 || !std::equal(kSignature, kSignature + 8, bytes.begin())) return std::nullopt;
-  const auto isEmptyData = [&](std::size_t position) {
-    const std::uint32_t length = (std::uint32_t{bytes[position]} << 24) | (std::uint32_t{bytes[position + 1]} << 16) |
-                                 (std::uint32_t{bytes[position + 2]} << 8) | bytes[position + 3];
-    return length == 0 && std::equal(bytes.begin() + position + 4, bytes.begin() + position + 8, "IDAT");
-  };
   // Chunk: 4-byte big-endian length, 4-byte type, data, 4-byte CRC.
   std::vector<std::uint8_t> cleaned(bytes.begin(), bytes.begin() + 8);
   bool dropped = false;
@@ -81,7 +76,7 @@ std::optional<std::vector<std::uint8_t>> pngWithoutEmptyDataChunks(std::span<con
     const std::uint64_t length = (std::uint64_t{bytes[position]} << 24) | (std::uint64_t{bytes[position + 1]} << 16) |
                                  (std::uint64_t{bytes[position + 2]} << 8) | bytes[position + 3];
     if (position + 12 + length > bytes.size()) break;
-    if (isEmptyData(position)) {
+    if (length == 0 && std::equal(bytes.begin() + position + 4, bytes.begin() + position + 8, "IDAT")) {
       dropped = true;
     } else {
       cleaned.insert(cleaned.end(), bytes.begin() + position, bytes.begin() + position + 12 + length);

@@ -260,8 +260,8 @@ std::vector<double> targetDistancesToArrows(const ReadbackImage& targets, const 
     const double angle = 0.5 * std::atan2(2.0 * xy, xx - yy);
     const glm::dvec2 axis(std::cos(angle), std::sin(angle));
     const glm::dvec2 toTarget = sum / static_cast<double>(count) - arrowCentre;
-    const double nearest = std::abs(toTarget.x * axis.y - toTarget.y * axis.x);  // off the axis line
-    distances.push_back(nearest);
+    const double offAxis = std::abs(toTarget.x * axis.y - toTarget.y * axis.x);  // off the axis line
+    distances.push_back(offAxis);
   }
   return distances;
 }
@@ -553,6 +553,17 @@ class NormalTangentCheck : public AssetChecksTest {
                 name.c_str(), verdict.matching, verdict.mappedCells, verdict.litCorrectly, verdict.cells);
     return verdict;
   }
+
+  // Renders the model as the file has it and expects every mapped cell (`mappedCells` of them) to shade
+  // like the geometry and every cell to be lit from the sun's side.
+  TangentVerdict expectCorrect(const TangentModel& model, const scene::CpuScene& scene, const std::string& name,
+                               std::size_t mappedCells) {
+    const TangentVerdict correct = run(model, scene, name);
+    EXPECT_EQ(correct.mappedCells, mappedCells);
+    EXPECT_EQ(correct.matching, correct.mappedCells);
+    EXPECT_EQ(correct.litCorrectly, correct.cells);
+    return correct;
+  }
 };
 
 // The failure of incorrect-flipped-y.png: the normal map's green channel inverted.
@@ -574,10 +585,7 @@ TEST_F(NormalTangentCheck, GeneratedTangentsShadeLikeTheGeometry) {
   SKIP_WITHOUT_ASSET(path);
   auto scene = load(path);
   ASSERT_TRUE(scene);
-  const TangentVerdict correct = run(model, *scene, "normal_tangent");
-  EXPECT_EQ(correct.mappedCells, 15u);
-  EXPECT_EQ(correct.matching, correct.mappedCells);
-  EXPECT_EQ(correct.litCorrectly, correct.cells);
+  const TangentVerdict correct = expectCorrect(model, *scene, "normal_tangent", 15);
   const TangentVerdict flipped = run(model, withFlippedGreen(*scene), "normal_tangent_flipped_y");
   EXPECT_EQ(flipped.matching, 0u) << "the check does not see a flipped green channel";
   EXPECT_LE(flipped.litCorrectly, correct.cells - flipped.mappedCells) << "the lit check does not see it either";
@@ -591,10 +599,7 @@ TEST_F(NormalTangentCheck, SuppliedMirroredTangentsShadeLikeTheGeometry) {
   SKIP_WITHOUT_ASSET(path);
   auto scene = load(path);
   ASSERT_TRUE(scene);
-  const TangentVerdict correct = run(model, *scene, "normal_tangent_mirror");
-  EXPECT_EQ(correct.mappedCells, 30u);
-  EXPECT_EQ(correct.matching, correct.mappedCells);
-  EXPECT_EQ(correct.litCorrectly, correct.cells);
+  const TangentVerdict correct = expectCorrect(model, *scene, "normal_tangent_mirror", 30);
   // supplied-tangents-ignored.png: the handedness (w) dropped, so the mirrored cells' bitangents flip.
   scene::CpuScene ignored = *scene;
   for (scene::Vertex& vertex : ignored.vertices) vertex.tangent.w = 1.0f;

@@ -283,6 +283,9 @@ struct DeliberateDifference {
   const char* name;
   const char* model;
   bool overBackground;  // compare the background pixels instead of the model's
+  // Salamander's own default for the one convention this difference is about (the rest as the viewer's).
+  bool ownFiltering = false;   // upload::UploadOptions::sampleViewerFiltering off
+  bool ownBackground = false;  // RenderSettings::sampleViewerBackground off
 };
 
 class FidelityDifferences : public ::testing::TestWithParam<DeliberateDifference> {};
@@ -305,9 +308,8 @@ TEST_P(FidelityDifferences, TheViewersConventionClosesTheGap) {
   const VkExtent2D extent{reference->width, reference->height};
   const renderer::RenderSettings viewerSettings = fidelity::referenceSettings(*view, shared::kTonemapNone);
   renderer::RenderSettings ownSettings = viewerSettings;
-  upload::UploadOptions ownUpload{.sampleViewerFiltering = true};
-  if (std::string(difference.name) == "filtering") ownUpload.sampleViewerFiltering = false;
-  if (std::string(difference.name) == "background") ownSettings.sampleViewerBackground = false;
+  ownSettings.sampleViewerBackground = !difference.ownBackground;
+  const upload::UploadOptions ownUpload{.sampleViewerFiltering = !difference.ownFiltering};
   auto viewerRenderer = fidelity::ModelRenderer::create(*suite.context, view->model, *suite.environment, extent);
   ASSERT_TRUE(viewerRenderer.ok()) << viewerRenderer.error().message;
   auto ownRenderer =
@@ -333,8 +335,14 @@ TEST_P(FidelityDifferences, TheViewersConventionClosesTheGap) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityDifferences,
-                         ::testing::Values(DeliberateDifference{"filtering", "NormalTangentTest", false},
-                                           DeliberateDifference{"background", "NormalTangentTest", true}),
+                         ::testing::Values(DeliberateDifference{.name = "filtering",
+                                                                .model = "NormalTangentTest",
+                                                                .overBackground = false,
+                                                                .ownFiltering = true},
+                                           DeliberateDifference{.name = "background",
+                                                                .model = "NormalTangentTest",
+                                                                .overBackground = true,
+                                                                .ownBackground = true}),
                          [](const ::testing::TestParamInfo<DeliberateDifference>& parameter) {
                            return std::string(parameter.param.name);
                          });
