@@ -3,14 +3,13 @@
 # sampling?). Compiles variants of src/passes/gbuffer/gbuffer.frag into .gpu/bin/shaders-<variant>/
 # (a copy of .gpu/bin/shaders with only gbuffer.frag.spv replaced), selected at run time through
 # SALAMANDER_SHADER_DIR; the source tree is not touched.
-#   implicit: material textures read with implicit derivatives (texture()) instead of the explicit
-#             gradients of lib/material.glsl (textureGrad): what the lavapipe-safe sampling costs
-#   untex:    no material texture read at all (constants), the pass's raster + fill + arithmetic floor
+#   untex: no material texture read at all (constants), the pass's raster + fill + arithmetic floor
+# (Explicit against implicit gradients needs no variant: SALAMANDER_HELPER_INVOCATIONS=untrusted.)
 # Run from the checkout's root after bench/pack_gpu_bench.sh.
 set -euo pipefail
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for variant in implicit untex; do
+for variant in untex; do
   mkdir -p "$work/$variant/lib"
   cp src/passes/gbuffer/gbuffer.frag "$work/$variant/gbuffer.frag"
   cp shaders/lib/material.glsl "$work/$variant/lib/material.glsl"
@@ -18,18 +17,14 @@ done
 python3 - "$work" <<'PY'
 import pathlib, re, sys
 work = pathlib.Path(sys.argv[1])
-for name in ("gbuffer.frag", "lib/material.glsl"):
-    path = work / "implicit" / name
-    text = re.sub(r"textureGrad\(([^,]+), ([^,]+)\.uv, [^,]+\.ddx, [^)]+\.ddy\)", r"texture(\1, \2.uv)",
-                  path.read_text())
-    path.write_text(text)
-    path = work / "untex" / name
-    text = re.sub(r"textureGrad\([^;]*\)", "vec4(0.5, 0.5, 1.0, 1.0)", path.read_text())
-    path.write_text(text)
+# Every material texture read goes through sampleSlot() in lib/material.glsl.
+path = work / "untex" / "lib/material.glsl"
+text = re.sub(r"return texture(Grad)?\(image, [^;]*\);", "return vec4(0.5, 0.5, 1.0, 1.0);", path.read_text())
+path.write_text(text)
 PY
-for variant in implicit untex; do
-  if grep -h "textureGrad" "$work/$variant/gbuffer.frag" "$work/$variant/lib/material.glsl" | grep -qv '^ *//'; then
-    echo "gbuffer_variants: $variant still samples with explicit gradients" >&2; exit 1
+for variant in untex; do
+  if grep -h "texture\(Grad\)\?(" "$work/$variant/gbuffer.frag" "$work/$variant/lib/material.glsl" | grep -qv '^ *//'; then
+    echo "gbuffer_variants: $variant still samples a material texture" >&2; exit 1
   fi
   glslc --target-env=vulkan1.2 -O -I "$work/$variant" -I shaders -o "$work/$variant/gbuffer.frag.spv" \
     "$work/$variant/gbuffer.frag"

@@ -39,6 +39,13 @@ draco_run() {  # draco_run NAME SIZE LIGHTS PATH FRAMES WARMUP [ARGS...]
     --lighting "$path" --frames "$frames" --warmup "$warmup" "$@"
 }
 
+# Explicit gradients and the Vulkan 1.2 profile against the default, timed and as images.
+draco_checks() {
+  SALAMANDER_HELPER_INVOCATIONS=untrusted draco_run draco-4k-1024-compute-explicit-gradients 3840x2160 1024 compute 100 10
+  SALAMANDER_DEVICE_PROFILE=vulkan12-no-bda draco_run draco-4k-1024-compute-vulkan12-no-bda 3840x2160 1024 compute 100 10
+  draco_images
+}
+
 # One image per device profile and material sampling path (passes/common/material_pipeline.h), for comparison.
 draco_images() {
   for variant in core vulkan12-no-bda explicit-gradients; do
@@ -57,19 +64,13 @@ case "$set_name" in
     draco_run draco-4k-1024-fragment 3840x2160 1024 fragment 8 2
     draco_run draco-4k-1-compute 3840x2160 1 compute 200 10
     draco_run draco-1080p-1024-compute 1920x1080 1024 compute 200 10
-    for variant in implicit untex; do
-      [ -d ".gpu/bin/shaders-$variant" ] && SALAMANDER_SHADER_DIR=".gpu/bin/shaders-$variant" \
-        draco_run "draco-4k-1024-compute-gbuffer-$variant" 3840x2160 1024 compute 100 10
-    done
-    SALAMANDER_DEVICE_PROFILE=vulkan12-no-bda draco_run draco-4k-1024-compute-vulkan12-no-bda 3840x2160 1024 compute 100 10
-    SALAMANDER_HELPER_INVOCATIONS=untrusted draco_run draco-4k-1024-compute-explicit-gradients 3840x2160 1024 compute 100 10
-    draco_images
+    [ -d .gpu/bin/shaders-untex ] && SALAMANDER_SHADER_DIR=.gpu/bin/shaders-untex \
+      draco_run draco-4k-1024-compute-gbuffer-untex 3840x2160 1024 compute 100 10
+    draco_checks
     ;;
   draco-check)  # the fast-path checks only: default, explicit gradients, the 1.2 profile, and the images
     draco_run draco-4k-1024-compute 3840x2160 1024 compute 200 10
-    SALAMANDER_HELPER_INVOCATIONS=untrusted draco_run draco-4k-1024-compute-explicit-gradients 3840x2160 1024 compute 100 10
-    SALAMANDER_DEVICE_PROFILE=vulkan12-no-bda draco_run draco-4k-1024-compute-vulkan12-no-bda 3840x2160 1024 compute 100 10
-    draco_images
+    draco_checks
     ;;
   quick)
     sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 100
@@ -96,19 +97,16 @@ case "$set_name" in
     done
     ;;
   profile)
-    # The headline pair, plus G-buffer diagnostics: the same binary with gbuffer.frag variants compiled by
-    # bench/gbuffer_variants.sh into .gpu/bin/shaders-<variant> (isotropic: explicit-LOD sampling, i.e.
-    # no anisotropic filtering; untextured: no material texture reads at all).
+    # The headline pair, plus G-buffer diagnostics: the same binary with the untextured gbuffer.frag
+    # (bench/gbuffer_variants.sh, .gpu/bin/shaders-untex: no material texture reads at all) and with
+    # explicit gradients (SALAMANDER_HELPER_INVOCATIONS=untrusted). Run 2's `iso` variant is retired.
     sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 200
     sponza_run sponza-4k-1024-fragment 3840x2160 1024 fragment 8 2
     sponza_run sponza-1080p-1024-compute 1920x1080 1024 compute 200
     sponza_run sponza-1080p-1024-fragment 1920x1080 1024 fragment 8 2
-    for variant in iso untex; do
-      if [ -d ".gpu/bin/shaders-$variant" ]; then
-        SALAMANDER_SHADER_DIR=".gpu/bin/shaders-$variant" sponza_run "sponza-4k-1024-compute-gbuffer-$variant" \
-          3840x2160 1024 compute 100
-      fi
-    done
+    [ -d .gpu/bin/shaders-untex ] && SALAMANDER_SHADER_DIR=.gpu/bin/shaders-untex \
+      sponza_run sponza-4k-1024-compute-gbuffer-untex 3840x2160 1024 compute 100
+    SALAMANDER_HELPER_INVOCATIONS=untrusted sponza_run sponza-4k-1024-compute-explicit-gradients 3840x2160 1024 compute 100
     run sponza-4k-1024-compute-shadow1024 "$sponza" --camera BenchCamera --size 3840x2160 --lights 1024 \
       --shadow-resolution 1024 --frames 100
     ;;
