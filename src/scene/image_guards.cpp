@@ -1,6 +1,7 @@
 #include "scene/image_guards.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #include <fmt/format.h>
 
@@ -17,18 +18,25 @@ bool isStandalone(std::uint8_t marker) {
   return marker == kStartOfImage || marker == 0x01 || (marker >= 0xD0 && marker <= 0xD7);
 }
 
-// One DHT segment's payload: a sequence of (class/id byte, 16 counts, the symbols).
-std::optional<std::string> checkHuffmanTables(std::span<const std::uint8_t> payload, std::size_t offset) {
-  std::size_t position = 0;
-  while (position < payload.size()) {
-    if (payload.size() - position < 17) return std::nullopt;  // truncated: stb_image reports it
+// A DHT segment read the way stb_image reads it (stbi__process_marker): while the declared length lasts,
+// a class/id byte, 16 counts (the table is built from them at once: this is where more than 256 codes
+// overflow) and then as many symbols, from the byte stream itself, not bounded by the segment (stb reads on
+// into whatever follows, and reads 0 past the end of the file). `position` is the first byte after the
+// length field; `remaining` the declared length minus the length field.
+std::optional<std::string> checkHuffmanTables(std::span<const std::uint8_t> bytes, std::size_t position,
+                                              std::ptrdiff_t remaining) {
+  const auto byteAt = [&](std::size_t index) -> std::size_t { return index < bytes.size() ? bytes[index] : 0; };
+  while (remaining > 0) {
+    const std::size_t header = byteAt(position);
+    if ((header >> 4) > 1 || (header & 15) > 3) return std::nullopt;  // stb_image refuses it ("bad DHT header")
     std::size_t codes = 0;
-    for (std::size_t length = 0; length < 16; ++length) codes += payload[position + 1 + length];
+    for (std::size_t length = 0; length < 16; ++length) codes += byteAt(position + 1 + length);
     if (codes > kMaximumCodes) {
-      return fmt::format("corrupt JPEG: a Huffman table at byte {} declares {} codes (at most {})", offset + position,
-                         codes, kMaximumCodes);
+      return fmt::format("corrupt JPEG: a Huffman table at byte {} declares {} codes (at most {})", position, codes,
+                         kMaximumCodes);
     }
     position += 17 + codes;
+    remaining -= static_cast<std::ptrdiff_t>(17 + codes);
   }
   return std::nullopt;
 }
@@ -55,10 +63,13 @@ std::optional<std::string> jpegStructureProblem(std::span<const std::uint8_t> by
     if (marker == kEndOfImage) return std::nullopt;
     if (position + 4 > bytes.size()) return std::nullopt;
     const std::size_t length = (std::size_t{bytes[position + 2]} << 8) | bytes[position + 3];
-    if (length < 2 || position + 2 + length > bytes.size()) return std::nullopt;  // stb_image rejects it
+    // A DHT is checked even where its length runs past the end: stb_image builds its tables before it
+    // notices. Any other segment that does is rejected by stb_image before harm.
     if (marker == kDefineHuffmanTables) {
-      if (auto problem = checkHuffmanTables(bytes.subspan(position + 4, length - 2), position + 4)) return problem;
+      const auto remaining = static_cast<std::ptrdiff_t>(length) - 2;
+      if (auto problem = checkHuffmanTables(bytes, position + 4, remaining)) return problem;
     }
+    if (length < 2 || position + 2 + length > bytes.size()) return std::nullopt;
     // After a start-of-scan segment the entropy-coded data follows; the loop walks it to the next marker.
     position += 2 + length;
   }

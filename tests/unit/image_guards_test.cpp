@@ -49,9 +49,17 @@ TEST(JpegCheck, AHuffmanTableOfMoreThan256CodesIsRefusedWithAReason) {
 TEST(JpegCheck, OtherFormatsAndTruncatedFilesAreLeftToTheDecoder) {
   EXPECT_EQ(jpegStructureProblem(Bytes{}), std::nullopt);
   EXPECT_EQ(jpegStructureProblem(Bytes{0x89, 'P', 'N', 'G'}), std::nullopt);
-  Bytes truncated = jpegWithHuffmanTable(300);
-  truncated.resize(10);  // the segment runs past the end: not this check's business
+  Bytes truncated = jpegWithHuffmanTable(12);
+  truncated.resize(10);  // the segment runs past the end: stb_image rejects the file, safely
   EXPECT_EQ(jpegStructureProblem(truncated), std::nullopt);
+}
+
+// Truncated inside a table's counts that already add up to more than 256: stb_image reads 0 past the end
+// and builds the table all the same, so this is refused too.
+TEST(JpegCheck, ATruncatedTableOfTooManyCodesIsRefused) {
+  Bytes truncated = jpegWithHuffmanTable(300);
+  truncated.resize(10);  // counts 255 and 45 are in, the rest is missing
+  EXPECT_TRUE(jpegStructureProblem(truncated).has_value());
 }
 
 Bytes readInput(const char* name) {
@@ -62,9 +70,21 @@ Bytes readInput(const char* name) {
   return Bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
 }
 
-// The input the fuzz_image target found (an overflowing table inside a real JPEG).
-TEST(JpegCheck, TheFuzzersInputIsRefused) {
+// stb_image reads a table's counts on past its segment when the segment's length is too short: the
+// check reads them the same way.
+TEST(JpegCheck, ATableReadPastAShortSegmentIsCheckedToo) {
+  Bytes bytes = jpegWithHuffmanTable(300);
+  bytes[4] = 0;  // the segment claims 5 bytes of tables (length 2 + 5); stb reads the whole table anyway
+  bytes[5] = 2 + 5;
+  const auto problem = jpegStructureProblem(bytes);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->find("300 codes"), std::string::npos) << *problem;
+}
+
+// The inputs the fuzz_image target found (overflowing tables inside real JPEGs).
+TEST(JpegCheck, TheFuzzersInputsAreRefused) {
   EXPECT_TRUE(jpegStructureProblem(readInput("jpeg-huffman-table-declares-over-256-codes")).has_value());
+  EXPECT_TRUE(jpegStructureProblem(readInput("jpeg-huffman-table-read-past-its-segment")).has_value());
 }
 
 // Chunk list of a PNG: (type, length) in order.
