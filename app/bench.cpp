@@ -122,7 +122,8 @@ int runBench(gpu::GpuContext& context, const Options& options) {
                          .frames = &headless.statistics(),
                          .lightCount = headless.renderer().lightCount(),
                          .renderTargetBytes = headless.renderer().renderTargetBytes(),
-                         .lightingPath = lighting};
+                         .lightingPath = lighting,
+                         .gbufferPath = renderer::gbufferPathName(headless.renderer().gbufferPath())};
   std::printf("%s", formatReport(report).c_str());
   std::printf("  CPU thread time per frame: %.3f ms\n", cpuThreadMsPerFrame);
   if (options.statsPath.empty()) return 0;

@@ -68,6 +68,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   std::string sun;
   std::string vsync = "on";
   std::string lighting = "compute";
+  std::string gbuffer = "visibility";
 
   auto addCommon = [&](CLI::App& command) {
     command.add_option("scene", options.scenePath, "glTF 2.0 scene (.gltf or .glb); none: the built-in default scene");
@@ -79,6 +80,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--lights", options.extraLights, "add N point lights placed deterministically (seeded)");
     command.add_option("--light-seed", options.lightSeed, "seed for --lights placement (default 1)");
     command.add_option("--lighting", lighting, "lighting path: fragment (the seed's full-screen pass) or compute (tiled); default compute, fragment on lavapipe");
+    command.add_option("--gbuffer", gbuffer, "G-buffer path: raster (depth prepass + gbuffer pass, the seed's) or visibility (ids rasterized, materials resolved in compute); default visibility where the device supports it, raster on lavapipe");
     command.add_option("--stats", options.statsPath, "write per-pass GPU timings, memory and load times as JSON");
     command.add_flag("--validation", options.validation, "enable VK_LAYER_KHRONOS_validation");
     command.add_option("--gpu", options.gpuName, "prefer the Vulkan device whose name contains this text");
@@ -173,6 +175,14 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     options.settings.lighting = renderer::LightingPath::Compute;
   } else {
     return fail("--lighting " + lighting + ": expected fragment or compute");
+  }
+  options.gbufferGiven = app.count("--gbuffer") > 0 || (bench->parsed() && bench->count("--gbuffer") > 0);
+  if (gbuffer == "raster") {
+    options.settings.gbuffer = renderer::GBufferPath::Raster;
+  } else if (gbuffer == "visibility") {
+    options.settings.gbuffer = renderer::GBufferPath::Visibility;
+  } else {
+    return fail("--gbuffer " + gbuffer + ": expected raster or visibility");
   }
   if (!std::isfinite(options.settings.exposureEv) || std::abs(options.settings.exposureEv) > 30.0f) {
     return fail("--exposure: expected a finite EV within +-30");

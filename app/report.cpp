@@ -27,8 +27,8 @@ std::string formatReport(const RunReport& report) {
   text += fmt::format("scene: {}: {} nodes, {} primitives, {} triangles, {} materials, {} textures, {} lights\n",
                       sceneName(*report.options), statistics.nodes, statistics.primitives, statistics.triangles,
                       statistics.materials, statistics.textures, report.lightCount);
-  text += fmt::format("resolution {}x{}, lighting {}\n", report.options->width, report.options->height,
-                      report.lightingPath);
+  text += fmt::format("resolution {}x{}, lighting {}, G-buffer {}\n", report.options->width, report.options->height,
+                      report.lightingPath, report.gbufferPath);
   text += fmt::format("load: parse {:.0f} ms, decode {:.0f} ms, process {:.0f} ms, upload {:.0f} ms, environment "
                       "{:.0f} ms (cube {:.0f}, irradiance {:.0f}, prefilter {:.0f}, BRDF LUT {:.0f}), total {:.0f} ms\n",
                       times.sceneParseMs, times.sceneDecodeMs, times.sceneProcessMs, times.uploadMs,
@@ -50,6 +50,7 @@ Status writeReportJson(const RunReport& report, const std::string& path) {
                                   VK_API_VERSION_MINOR(capabilities.apiVersion), VK_API_VERSION_PATCH(capabilities.apiVersion));
   json["resolution"] = {{"width", report.options->width}, {"height", report.options->height}};
   json["lightingPath"] = report.lightingPath;
+  json["gbufferPath"] = report.gbufferPath;
   json["scene"] = {{"name", sceneName(*report.options)},  {"nodes", statistics.nodes},
                    {"primitives", statistics.primitives}, {"triangles", statistics.triangles},
                    {"materials", statistics.materials},   {"textures", statistics.textures},

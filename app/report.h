@@ -19,6 +19,7 @@ struct RunReport {
   std::size_t lightCount = 0;
   unsigned long long renderTargetBytes = 0;
   const char* lightingPath = "compute";  // "compute" or "fragment", as rendered
+  const char* gbufferPath = "raster";    // "raster" or "visibility", as rendered (the last frame)
 };
 
 std::string formatReport(const RunReport& report);

@@ -55,7 +55,8 @@ RunReport reportOf(const gpu::GpuContext& context, const Options& options, Prepa
           .frames = &prepared.session->statistics(),
           .lightCount = prepared.session->renderer().lightCount(),
           .renderTargetBytes = prepared.session->renderer().renderTargetBytes(),
-          .lightingPath = prepared.settings.lighting == renderer::LightingPath::Compute ? "compute" : "fragment"};
+          .lightingPath = prepared.settings.lighting == renderer::LightingPath::Compute ? "compute" : "fragment",
+          .gbufferPath = renderer::gbufferPathName(prepared.session->renderer().gbufferPath())};
 }
 
 int finish(const gpu::GpuContext& context, const Options& options, Prepared& prepared) {

@@ -70,6 +70,12 @@ renderer::RenderSettings initialSettings(const Options& options, const LoadedSce
   if (!options.lightingGiven) {
     settings.lighting = device.isLavapipe ? renderer::LightingPath::Fragment : renderer::LightingPath::Compute;
   }
+  // Like the lighting: lavapipe keeps the rasterized G-buffer by default (its compute passes are slower to
+  // compile and, as docs/PERF.md shows for the lighting, grow the host); the visibility path stays tested
+  // there through --gbuffer visibility (GBufferPathsTest).
+  if (!options.gbufferGiven) {
+    settings.gbuffer = device.isLavapipe ? renderer::GBufferPath::Raster : renderer::GBufferPath::Visibility;
+  }
   if (options.sun) {
     settings.sun = *options.sun;
   } else {

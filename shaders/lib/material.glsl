@@ -31,7 +31,9 @@ struct MaterialCoordinates {
   vec2 ddy[2];
 };
 
-// Must be called in uniform control flow (before any discard).
+// Fragment shaders only (compute shaders, which have no derivatives, define SALAMANDER_NO_DERIVATIVES and
+// build MaterialCoordinates themselves). Must be called in uniform control flow (before any discard).
+#ifndef SALAMANDER_NO_DERIVATIVES
 MaterialCoordinates materialCoordinates(vec4 interpolatedUv) {
   MaterialCoordinates coordinates;
   coordinates.uv[0] = interpolatedUv.xy;
@@ -42,6 +44,7 @@ MaterialCoordinates materialCoordinates(vec4 interpolatedUv) {
   coordinates.ddy[1] = dFdy(interpolatedUv.zw);
   return coordinates;
 }
+#endif
 
 // The texture coordinate of slot `slot` (0 base colour .. 4 emissive) after KHR_texture_transform, and its
 // gradients (the transform's linear part applied to the set's gradients).
@@ -63,7 +66,9 @@ SlotCoordinate slotCoordinate(MaterialData material, uint slot, MaterialCoordina
 }
 
 vec4 sampleSlot(sampler2D image, SlotCoordinate coordinate) {
+#ifndef SALAMANDER_NO_DERIVATIVES
   if (!kExplicitMaterialGradients) return texture(image, coordinate.uv);
+#endif
   return textureGrad(image, coordinate.uv, coordinate.ddx, coordinate.ddy);
 }
 
@@ -75,9 +80,11 @@ vec4 materialBaseColor(MaterialData material, MaterialCoordinates coordinates, v
   return material.baseColorFactor * vertexColor * sampleMaterialTexture(baseColorTexture, material, 0u, coordinates);
 }
 
+#ifndef SALAMANDER_NO_DERIVATIVES
 // Discards per glTF alphaMode MASK.
 void applyAlphaMask(MaterialData material, float alpha) {
   if (material.alphaMode == kAlphaMask && alpha < material.alphaCutoff) discard;
 }
+#endif
 
 #endif

@@ -10,6 +10,7 @@
 
 #include "shared/bindings.h"
 #include "shared/scene_types.h"
+#include "lib/transforms.glsl"
 
 layout(push_constant, scalar) uniform DrawBlock { DrawPushConstants draw; };
 
@@ -21,10 +22,5 @@ layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer Ver
 Vertex pullVertex() { return VertexBuffer(draw.vertexAddress).vertices[gl_VertexIndex]; }
 #endif
 
-// Transforms normals correctly under non-uniform scale and mirroring: the cofactor matrix equals
-// transpose(inverse(m)) * det(m), and the normalization afterwards removes the scale.
-mat3 cofactor(mat4 m) {
-  return mat3(cross(m[1].xyz, m[2].xyz), cross(m[2].xyz, m[0].xyz), cross(m[0].xyz, m[1].xyz));
-}
 
 #endif

@@ -65,9 +65,28 @@ struct DrawPushConstants {
   uint64_t vertexAddress;  // VkDeviceAddress of the global vertex buffer
   uint materialIndex;
   uint cascadeIndex;  // shadow pass: which cascade's view-projection to use
+  uint drawIndex;     // GpuDraw::drawIndex: the visibility buffer's draw id (passes/visibility)
+  uint padding;
 };
-SHARED_CHECK(DrawPushConstants, 80);
+SHARED_CHECK(DrawPushConstants, 88);
 SHARED_OFFSET(DrawPushConstants, vertexAddress, 64);
+SHARED_OFFSET(DrawPushConstants, drawIndex, 80);
+
+// Bits of DrawData::flags.
+SHARED_CONST(uint, kDrawMirrored, 1u);  // the world matrix mirrors: front faces wind clockwise
+
+// The draw table of the visibility path: what its material resolve needs to rebuild a pixel's triangle
+// from the draw id in the visibility buffer. One entry per opaque draw, in GpuScene::opaqueDraws order.
+struct DrawData {
+  mat4 model;
+  uint firstIndex;
+  int vertexOffset;
+  uint materialIndex;
+  uint flags;  // kDrawMirrored
+};
+SHARED_CHECK(DrawData, 80);
+SHARED_OFFSET(DrawData, firstIndex, 64);
+SHARED_OFFSET(DrawData, flags, 76);
 
 SHARED_END
 

@@ -38,6 +38,7 @@ const char* useName(Use use) {
     case Use::SampledDepthCompute: return "SampledDepthCompute";
     case Use::StorageWriteCompute: return "StorageWriteCompute";
     case Use::StorageReadWriteCompute: return "StorageReadWriteCompute";
+    case Use::StorageReadCompute: return "StorageReadCompute";
     case Use::TransferSource: return "TransferSource";
     case Use::TransferDestination: return "TransferDestination";
     case Use::Present: return "Present";
@@ -45,6 +46,8 @@ const char* useName(Use use) {
     case Use::StorageBufferReadGraphics: return "StorageBufferReadGraphics";
     case Use::StorageBufferReadCompute: return "StorageBufferReadCompute";
     case Use::StorageBufferWriteCompute: return "StorageBufferWriteCompute";
+    case Use::StorageBufferReadWriteCompute: return "StorageBufferReadWriteCompute";
+    case Use::IndirectCommandRead: return "IndirectCommandRead";
     case Use::HostRead: return "HostRead";
   }
   return "Use(unknown)";
@@ -343,6 +346,8 @@ AccessState accessState(Use use) {
     case Use::StorageReadWriteCompute:
       return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
               VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    case Use::StorageReadCompute:
+      return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT};
     case Use::TransferSource:
       return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
               VK_ACCESS_2_TRANSFER_READ_BIT};
@@ -365,6 +370,11 @@ AccessState accessState(Use use) {
     case Use::StorageBufferWriteCompute:
       return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
               VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    case Use::StorageBufferReadWriteCompute:
+      return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+              VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+    case Use::IndirectCommandRead:
+      return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT};
     case Use::HostRead:
       return {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT};
   }
@@ -381,7 +391,8 @@ bool isWrite(Use use) {
     case Use::StorageWriteCompute:
     case Use::StorageReadWriteCompute:
     case Use::TransferDestination:
-    case Use::StorageBufferWriteCompute: return true;
+    case Use::StorageBufferWriteCompute:
+    case Use::StorageBufferReadWriteCompute: return true;
     default: return false;
   }
 }
@@ -394,6 +405,8 @@ bool isValidForBuffer(Use use) {
     case Use::StorageBufferReadGraphics:
     case Use::StorageBufferReadCompute:
     case Use::StorageBufferWriteCompute:
+    case Use::StorageBufferReadWriteCompute:
+    case Use::IndirectCommandRead:
     case Use::HostRead: return true;
     default: return false;
   }
@@ -405,6 +418,8 @@ bool isValidForImage(Use use) {
     case Use::StorageBufferReadGraphics:
     case Use::StorageBufferReadCompute:
     case Use::StorageBufferWriteCompute:
+    case Use::StorageBufferReadWriteCompute:
+    case Use::IndirectCommandRead:
     case Use::HostRead: return false;
     default: return true;
   }

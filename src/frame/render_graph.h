@@ -48,6 +48,7 @@ enum class Use : std::uint8_t {
   SampledDepthCompute,        // DEPTH_READ_ONLY_OPTIMAL sampled in a compute shader
   StorageWriteCompute,        // GENERAL, compute storage write
   StorageReadWriteCompute,    // GENERAL, compute storage read+write
+  StorageReadCompute,         // GENERAL, compute storage read (imageLoad)
   TransferSource,             // TRANSFER_SRC_OPTIMAL, copy/blit read
   TransferDestination,        // TRANSFER_DST_OPTIMAL, copy/blit/clear write
   Present,                    // PRESENT_SRC_KHR, no stage/access: the present semaphore signal orders it
@@ -56,6 +57,8 @@ enum class Use : std::uint8_t {
   StorageBufferReadGraphics,  // vertex+fragment storage read
   StorageBufferReadCompute,
   StorageBufferWriteCompute,
+  StorageBufferReadWriteCompute,  // compute storage read+write (atomics)
+  IndirectCommandRead,            // vkCmdDispatchIndirect / vkCmdDrawIndirect arguments
   HostRead,                   // mapped readback on the host after the frame's fence
 };
 

@@ -217,6 +217,15 @@ Status GpuContext::initialize(const ContextOptions& options) {
   capabilities_.samplerAnisotropy = supported.features.features.samplerAnisotropy;
   capabilities_.maxAnisotropy = properties_.limits.maxSamplerAnisotropy;
   capabilities_.depthClamp = supported.features.features.depthClamp;
+  capabilities_.visibilityBuffer = supported.features.features.geometryShader &&
+                                   supported.features.features.shaderStorageImageExtendedFormats;
+  for (VkFormat format : {VK_FORMAT_R32_UINT, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8_UNORM,
+                          VK_FORMAT_B10G11R11_UFLOAT_PACK32}) {
+    VkFormatProperties formatProperties{};
+    vkGetPhysicalDeviceFormatProperties(physicalDevice_, format, &formatProperties);
+    const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT;
+    if ((formatProperties.optimalTilingFeatures & needed) != needed) capabilities_.visibilityBuffer = false;
+  }
   capabilities_.timestampValidBits = family->timestampValidBits;
   capabilities_.timestamps = family->timestampValidBits > 0 && properties_.limits.timestampPeriod > 0.0f;
   capabilities_.timestampPeriodNs = properties_.limits.timestampPeriod;

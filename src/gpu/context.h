@@ -59,6 +59,10 @@ struct DeviceCapabilities {
   // False on lavapipe (Mesa 22.3), whose helper invocations read zeros: the material shaders then use
   // explicit gradients (shaders/lib/material.glsl).
   bool helperInvocationsReadStorage = true;
+  // The visibility buffer path can run: geometryShader (gl_PrimitiveID in fragment shaders), storage
+  // image extended formats, and storage support for every G-buffer format (albedo through an RGBA8_UNORM
+  // view). Where false, the G-buffer is always rasterized (passes/visibility/visibility_pass.h).
+  bool visibilityBuffer = false;
 };
 
 class GpuContext {

@@ -101,6 +101,11 @@ void enableFeatures(const FeatureChain& supported, const DeviceProfile& profile,
   enabled.features.features.samplerAnisotropy = supported.features.features.samplerAnisotropy;
   enabled.features.features.depthClamp = supported.features.features.depthClamp;
   enabled.features.features.fragmentStoresAndAtomics = supported.features.features.fragmentStoresAndAtomics;
+  // The visibility buffer path (passes/visibility): gl_PrimitiveID in a fragment shader needs the Geometry
+  // capability, and its resolve writes the RG8 and B10G11R11 G-buffer targets as storage images.
+  enabled.features.features.geometryShader = supported.features.features.geometryShader;
+  enabled.features.features.shaderStorageImageExtendedFormats =
+      supported.features.features.shaderStorageImageExtendedFormats;
 }
 
 }  // namespace salamander::gpu

@@ -124,6 +124,16 @@ Result<Image> Image::create(GpuContext& context, const ImageDescription& descrip
       .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
       .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
   };
+  const bool separateStorageView = description.storageViewFormat != VK_FORMAT_UNDEFINED;
+  const VkFormat viewFormats[2] = {description.format, description.storageViewFormat};
+  const VkImageFormatListCreateInfo formatList{.sType = VK_STRUCTURE_TYPE_IMAGE_FORMAT_LIST_CREATE_INFO,
+                                               .viewFormatCount = 2,
+                                               .pViewFormats = viewFormats};
+  if (separateStorageView) {
+    SALAMANDER_CHECK((description.usage & VK_IMAGE_USAGE_STORAGE_BIT) != 0, "a storage view needs storage usage");
+    info.flags |= VK_IMAGE_CREATE_MUTABLE_FORMAT_BIT | VK_IMAGE_CREATE_EXTENDED_USAGE_BIT;
+    info.pNext = &formatList;  // lets drivers keep compression for exactly these two formats
+  }
   Image image;
   image.context_ = &context;
   image.description_ = description;
@@ -150,8 +160,11 @@ Result<Image> Image::create(GpuContext& context, const ImageDescription& descrip
   image.allocation_ = *allocation;
   VK_CHECK(vkBindImageMemory(context.device(), image.image_, image.allocation_.memory, image.allocation_.offset));
 
+  const VkImageViewUsageCreateInfo withoutStorage{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO,
+                                                  .usage = description.usage & ~VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT)};
   VkImageViewCreateInfo viewInfo{
       .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+      .pNext = separateStorageView ? &withoutStorage : nullptr,
       .image = image.image_,
       .viewType = description.cube ? VK_IMAGE_VIEW_TYPE_CUBE
                   : description.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
@@ -161,6 +174,16 @@ Result<Image> Image::create(GpuContext& context, const ImageDescription& descrip
   };
   VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &image.view_));
   context.setName(image.view_, VK_OBJECT_TYPE_IMAGE_VIEW, description.name + " view");
+  if (separateStorageView) {
+    const VkImageViewUsageCreateInfo storageOnly{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_USAGE_CREATE_INFO,
+                                                 .usage = VK_IMAGE_USAGE_STORAGE_BIT};
+    viewInfo.pNext = &storageOnly;
+    viewInfo.format = description.storageViewFormat;
+    VkImageView storageView = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateImageView(context.device(), &viewInfo, nullptr, &storageView));
+    context.setName(storageView, VK_OBJECT_TYPE_IMAGE_VIEW, description.name + " storage view");
+    image.storageView_ = UniqueImageView(context, storageView, vkDestroyImageView);
+  }
   return image;
 }
 
@@ -170,6 +193,7 @@ Image& Image::operator=(Image&& other) noexcept {
     context_ = std::exchange(other.context_, nullptr);
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    storageView_ = std::move(other.storageView_);
     allocation_ = std::exchange(other.allocation_, Allocation{});
     description_ = std::move(other.description_);
   }
@@ -181,6 +205,7 @@ void Image::reset() {
     if (allocation_.valid()) context_->allocator().free(std::exchange(allocation_, Allocation{}));
     return;
   }
+  storageView_.reset();  // deferred before the image, so destroyed before it
   GpuContext* context = context_;
   VkImage image = std::exchange(image_, VK_NULL_HANDLE);
   VkImageView view = std::exchange(view_, VK_NULL_HANDLE);

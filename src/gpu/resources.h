@@ -108,9 +108,14 @@ struct ImageDescription {
   VkImageUsageFlags usage = 0;
   MemoryCategory category = MemoryCategory::RenderTargets;
   std::string name;
+  // For a format that cannot be a storage image (sRGB): with STORAGE in `usage`, the image is created
+  // mutable with extended usage, view() leaves out STORAGE, and storageView() reinterprets the texels in
+  // this format (e.g. R8G8B8A8_UNORM for R8G8B8A8_SRGB: the shader writes sRGB-encoded values).
+  VkFormat storageViewFormat = VK_FORMAT_UNDEFINED;
 };
 
-// An image with one view over all its mips and layers (a cube view for cubes).
+// An image with one view over all its mips and layers (a cube view for cubes), and a storage view when the
+// description asks for one.
 class Image {
  public:
   static Result<Image> create(GpuContext& context, const ImageDescription& description);
@@ -124,6 +129,8 @@ class Image {
 
   [[nodiscard]] VkImage handle() const { return image_; }
   [[nodiscard]] VkImageView view() const { return view_; }
+  // The view for storage access: view() unless ImageDescription::storageViewFormat was set.
+  [[nodiscard]] VkImageView storageView() const { return storageView_ ? storageView_.get() : view_; }
   [[nodiscard]] VkFormat format() const { return description_.format; }
   [[nodiscard]] VkExtent2D extent() const { return description_.extent; }
   [[nodiscard]] std::uint32_t mipLevels() const { return description_.mipLevels; }
@@ -143,6 +150,7 @@ class Image {
   GpuContext* context_ = nullptr;
   VkImage image_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
+  UniqueImageView storageView_;
   Allocation allocation_;
   ImageDescription description_;
 };

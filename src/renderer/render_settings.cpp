@@ -55,4 +55,6 @@ bool parseTonemapper(const std::string& name, std::uint32_t& tonemapper) {
 std::string allDebugViewNames() { return joined(kViewNames); }
 std::string allTonemapperNames() { return joined(kTonemapperNames); }
 
+const char* gbufferPathName(GBufferPath path) { return path == GBufferPath::Visibility ? "visibility" : "raster"; }
+
 }  // namespace salamander::renderer

@@ -11,6 +11,9 @@
 namespace salamander::renderer {
 
 enum class LightingPath : std::uint8_t { Fragment, Compute };
+// How the G-buffer is filled: rasterized (depth prepass + gbuffer, the seed's design) or through the
+// visibility buffer (ids rasterized, materials resolved in compute: passes/visibility).
+enum class GBufferPath : std::uint8_t { Raster, Visibility };
 
 struct SunSettings {
   bool enabled = true;
@@ -39,6 +42,7 @@ struct RenderSettings {
   // a component (lib/packing.glsl).
   bool octahedralNormals = true;
   LightingPath lighting = LightingPath::Compute;
+  GBufferPath gbuffer = GBufferPath::Raster;  // Visibility falls back to Raster where it cannot run
   float shadowDistance = 0.0f;  // 0: fit to the scene
 };
 
@@ -49,5 +53,6 @@ const char* tonemapperName(std::uint32_t tonemapper);
 bool parseTonemapper(const std::string& name, std::uint32_t& tonemapper);
 std::string allDebugViewNames();
 std::string allTonemapperNames();
+const char* gbufferPathName(GBufferPath path);  // "raster" or "visibility"
 
 }  // namespace salamander::renderer

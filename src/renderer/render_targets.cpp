@@ -4,32 +4,42 @@
 
 namespace salamander::renderer {
 
-Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution) {
+Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution,
+                                            bool visibilityBuffer) {
   RenderTargets targets;
   targets.extent_ = extent;
   const VkImageUsageFlags color = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+  const VkImageUsageFlags gbuffer =
+      color | (visibilityBuffer ? VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT : 0u);
   struct Description {
     gpu::Image* image;
     VkFormat format;
     VkImageUsageFlags usage;
     const char* name;
+    VkFormat storageViewFormat = VK_FORMAT_UNDEFINED;
   };
-  const Description descriptions[] = {
+  std::vector<Description> descriptions = {
       {&targets.depth_, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
        "depth"},
-      {&targets.albedo_, VK_FORMAT_R8G8B8A8_SRGB, color, "gbuffer albedo"},
-      {&targets.normal_, VK_FORMAT_R8G8B8A8_UNORM, color, "gbuffer normal"},
-      {&targets.parameters_, VK_FORMAT_R8G8_UNORM, color, "gbuffer roughness-metallic"},
-      {&targets.emissive_, VK_FORMAT_B10G11R11_UFLOAT_PACK32, color, "gbuffer emissive"},
+      {&targets.albedo_, VK_FORMAT_R8G8B8A8_SRGB, gbuffer, "gbuffer albedo",
+       visibilityBuffer ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_UNDEFINED},
+      {&targets.normal_, VK_FORMAT_R8G8B8A8_UNORM, gbuffer, "gbuffer normal"},
+      {&targets.parameters_, VK_FORMAT_R8G8_UNORM, gbuffer, "gbuffer roughness-metallic"},
+      {&targets.emissive_, VK_FORMAT_B10G11R11_UFLOAT_PACK32, gbuffer, "gbuffer emissive"},
       {&targets.hdr_, VK_FORMAT_R16G16B16A16_SFLOAT, color | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
        "hdr"},
   };
+  if (visibilityBuffer) {
+    descriptions.push_back({&targets.visibility_, VK_FORMAT_R32_UINT,
+                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT, "visibility"});
+  }
   for (const Description& description : descriptions) {
     auto image = gpu::Image::create(context, {.format = description.format,
                                               .extent = extent,
                                               .usage = description.usage,
                                               .category = gpu::MemoryCategory::RenderTargets,
-                                              .name = description.name});
+                                              .name = description.name,
+                                              .storageViewFormat = description.storageViewFormat});
     if (!image) return image.error();
     *description.image = std::move(image).value();
   }
@@ -54,7 +64,7 @@ std::vector<RenderTargets::Target> RenderTargets::targetList() const {
   return {{&depth_, &FrameTargets::depth},           {&albedo_, &FrameTargets::albedo},
           {&normal_, &FrameTargets::normal},         {&parameters_, &FrameTargets::parameters},
           {&emissive_, &FrameTargets::emissive},     {&hdr_, &FrameTargets::hdr},
-          {&shadowMap_, &FrameTargets::shadowMap}};
+          {&shadowMap_, &FrameTargets::shadowMap},   {&visibility_, &FrameTargets::visibility}};
 }
 
 void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& targets) const {
@@ -62,13 +72,18 @@ void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& 
   const auto list = targetList();
   for (std::size_t index = 0; index < list.size(); ++index) {
     const gpu::Image& image = *list[index].image;
+    passes::TargetImage& target = targets.*(list[index].member);
+    if (!image) {  // the visibility target without the visibility path
+      target = {};
+      continue;
+    }
     frame::AccessState initial = lastStates_[index];
     initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;  // fully rewritten every frame
-    passes::TargetImage& target = targets.*(list[index].member);
     target.handle = graph.importImage({.name = image.name(), .image = image.handle(), .range = image.fullRange(),
                                        .initial = initial});
     target.image = image.handle();
     target.view = image.view();
+    target.storageView = image.storageView();
     target.format = image.format();
   }
   targets.shadowCascadeViews.clear();
@@ -79,13 +94,16 @@ void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& 
 void RenderTargets::rememberStates(const frame::RenderGraph& graph, const passes::FrameTargets& targets) {
   const auto list = targetList();
   for (std::size_t index = 0; index < list.size(); ++index) {
+    if (!*list[index].image) continue;
     lastStates_[index] = graph.finalState((targets.*(list[index].member)).handle);
   }
 }
 
 VkDeviceSize RenderTargets::bytes() const {
   VkDeviceSize total = 0;
-  for (const Target& target : targetList()) total += target.image->sizeInMemory();
+  for (const Target& target : targetList()) {
+    if (*target.image) total += target.image->sizeInMemory();
+  }
   return total;
 }
 

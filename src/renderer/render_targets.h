@@ -1,4 +1,6 @@
-// The renderer's own images: depth, G-buffer, HDR and the shadow map. Recreated on resize (only when no
+// The renderer's own images: depth, G-buffer, HDR, the shadow map and (where the device runs the
+// visibility path) the visibility ids; with it, the G-buffer targets are also storage images (written by
+// the material resolve) and transfer destinations (cleared where no surface is). Recreated on resize (only when no
 // frame is in flight). Each target's last access is carried from one frame's graph to the next so that
 // the next frame's first write waits for the previous frame's reads (the contents are discarded: every
 // target is fully rewritten each frame).
@@ -15,7 +17,8 @@ namespace salamander::renderer {
 
 class RenderTargets {
  public:
-  static Result<RenderTargets> create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution);
+  static Result<RenderTargets> create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution,
+                                      bool visibilityBuffer);
 
   // Imports every target into `graph` (layout UNDEFINED: discarded) and fills `targets` (not the output).
   void importInto(frame::RenderGraph& graph, passes::FrameTargets& targets) const;
@@ -36,6 +39,7 @@ class RenderTargets {
 
   VkExtent2D extent_{};
   gpu::Image depth_, albedo_, normal_, parameters_, emissive_, hdr_, shadowMap_;
+  gpu::Image visibility_;  // empty without the visibility path
   std::vector<gpu::UniqueImageView> cascadeViews_;
   std::vector<frame::AccessState> lastStates_;  // in targetList() order
 };

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/check.h"
+#include "core/log.h"
 #include "gpu/upload.h"
 #include "passes/shadow/cascades.h"
 #include "renderer/culling.h"
@@ -124,11 +125,19 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat);
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
+  if (!context_.capabilities().visibilityBuffer) {
+    log::info("visibility path unavailable: the device lacks geometryShader, storage image extended formats or "
+              "storage support for a G-buffer format; the G-buffer is rasterized");
+  } else if (auto visibility = passes::VisibilityPass::create(context_, layouts, scene_); !visibility) {
+    log::warn("visibility path unavailable ({}); the G-buffer is rasterized", visibility.error().message);
+  } else {
+    visibilityPass_ = std::move(visibility).value();
+  }
   return resize(options.extent);
 }
 
 Status Renderer::resize(VkExtent2D extent) {
-  auto targets = RenderTargets::create(context_, extent, options_.shadowResolution);
+  auto targets = RenderTargets::create(context_, extent, options_.shadowResolution, visibilityPass_.has_value());
   if (!targets) return targets.error();
   targets_ = std::move(targets).value();
   // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
@@ -136,6 +145,7 @@ Status Renderer::resize(VkExtent2D extent) {
   targets_.importInto(scratch, frameTargets_);
   lightingPass_.bindTargets(frameTargets_);
   tonemapPass_.bindTargets(frameTargets_);
+  if (visibilityPass_) SALAMANDER_TRY(visibilityPass_->bindTargets(frameTargets_));
   const std::vector<gpu::DescriptorWrite> environmentWrites = {
       gpu::imageWrite(shared::kShadowMapBinding, targets_.shadowMap().view(), shadowSampler_.get(),
                       VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL),
@@ -276,8 +286,13 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   frameTargets_.output = output;
 
   shadowPass_.addTo(graph, frameTargets_, passFrame_, (uniforms_.flags & shared::kFlagShadows) != 0);
-  depthPrepass_.addTo(graph, frameTargets_, passFrame_);
-  gbufferPass_.addTo(graph, frameTargets_, passFrame_);
+  gbufferPath_ = settings.gbuffer == GBufferPath::Visibility && visibilityPass_ ? GBufferPath::Visibility : GBufferPath::Raster;
+  if (gbufferPath_ == GBufferPath::Visibility) {
+    visibilityPass_->addTo(graph, frameTargets_, passFrame_);
+  } else {
+    depthPrepass_.addTo(graph, frameTargets_, passFrame_);
+    gbufferPass_.addTo(graph, frameTargets_, passFrame_);
+  }
   lightingPass_.addTo(graph, frameTargets_, passFrame_,
                       settings.lighting == LightingPath::Compute ? passes::LightingPass::Path::Compute
                                                                  : passes::LightingPass::Path::Fragment);
@@ -286,6 +301,13 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   tonemapPass_.addTo(graph, frameTargets_, passFrame_);
 }
 
-void Renderer::finishFrame(const frame::RenderGraph& graph) { targets_.rememberStates(graph, frameTargets_); }
+void Renderer::finishFrame(const frame::RenderGraph& graph) {
+  targets_.rememberStates(graph, frameTargets_);
+  if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
+}
+
+VkDeviceSize Renderer::renderTargetBytes() const {
+  return targets_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0);
+}
 
 }  // namespace salamander::renderer

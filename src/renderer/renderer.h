@@ -2,10 +2,13 @@
 // and light buffers; decides which passes run, in what order, with what inputs:
 //   shadow cascades -> depth prepass -> gbuffer -> lighting (fragment or compute) -> skybox ->
 //   forward blend -> tonemap -> (caller: readback or present)
+// or, with the visibility path (RenderSettings::gbuffer), visibility + material classification and
+// resolve (passes/visibility) in place of the depth prepass and gbuffer.
 // It declares passes into a RenderGraph; it records no barrier itself.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/result.h"
@@ -21,6 +24,7 @@
 #include "passes/shadow/shadow_pass.h"
 #include "passes/skybox/skybox_pass.h"
 #include "passes/tonemap/tonemap_pass.h"
+#include "passes/visibility/visibility_pass.h"
 #include "renderer/camera.h"
 #include "renderer/render_settings.h"
 #include "renderer/render_targets.h"
@@ -56,7 +60,12 @@ class Renderer {
   [[nodiscard]] VkExtent2D extent() const { return targets_.extent(); }
   [[nodiscard]] const shared::FrameUniforms& uniforms() const { return uniforms_; }
   [[nodiscard]] std::size_t lightCount() const { return lights_.size(); }
-  [[nodiscard]] VkDeviceSize renderTargetBytes() const { return targets_.bytes(); }
+  [[nodiscard]] VkDeviceSize renderTargetBytes() const;
+  // Whether the visibility path can run here (device capabilities and the scene's id layout); when not,
+  // a Visibility setting renders through the rasterized G-buffer. The reason is logged once at creation.
+  [[nodiscard]] bool visibilityAvailable() const { return visibilityPass_.has_value(); }
+  // The G-buffer path the last buildFrame() used.
+  [[nodiscard]] GBufferPath gbufferPath() const { return gbufferPath_; }
 
  private:
   Renderer(gpu::GpuContext& context, const upload::GpuScene& scene, const passes::Environment& environment)
@@ -89,6 +98,8 @@ class Renderer {
   passes::SkyboxPass skyboxPass_;
   passes::ForwardBlendPass forwardPass_;
   passes::TonemapPass tonemapPass_;
+  std::optional<passes::VisibilityPass> visibilityPass_;
+  GBufferPath gbufferPath_ = GBufferPath::Raster;
 
   std::vector<shared::LightData> lights_;  // scene lights + extra lights
   std::vector<shared::LightData> sceneLights_;

@@ -4,6 +4,7 @@
 // index is -1 or in range; positions, lights and transforms are finite; instances are flattened in world space.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,14 +35,34 @@ struct Bounds {
 
 enum class AlphaMode : std::uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
 
+// How a texture's texels are read. glTF 2.0: base colour and emissive textures are sRGB-encoded, the other
+// material textures linear. It belongs to the material slot, not to the image: one image may serve both.
+enum class ColorSpace : std::uint8_t { Srgb = 0, Linear = 1 };
+inline constexpr std::size_t kColorSpaceCount = 2;
+// A set of colour spaces: bit (1 << ColorSpace) for each member.
+using ColorSpaces = std::uint8_t;
+constexpr ColorSpaces colorSpaceBit(ColorSpace space) { return static_cast<ColorSpaces>(1u << static_cast<unsigned>(space)); }
+inline constexpr ColorSpaces kAllColorSpaces = 0b11;
+
 // A decoded image, always RGBA8. Whether it is sRGB or linear depends on the material slot that uses it
-// (base colour and emissive are sRGB, the rest linear); the uploader picks the Vulkan format from usage.
+// (materialTextureSlots); the uploader picks the Vulkan format from that usage.
 struct Image {
   std::string name;  // file name or "image N"
   std::uint32_t width = 0;
   std::uint32_t height = 0;
-  std::vector<std::uint8_t> rgba8;
+  std::vector<std::uint8_t> rgba8;  // mip level 0
+  // Levels 1.. of the mip chain, per colour space (the filter differs), packed one after another; sizes and
+  // filter in scene/mip_chain.h. The glTF loader fills the chains of the colour spaces the materials sample
+  // the image in (decoded once on its worker threads, or read from the texture cache). An empty chain has
+  // not been made and the uploader makes it. Whoever changes rgba8 afterwards must clear these: nothing
+  // checks them against it.
+  std::array<std::vector<std::uint8_t>, kColorSpaceCount> mipChains;
   bool isFallback = false;  // true when the file was missing/undecodable and a checker was substituted
+
+  [[nodiscard]] std::vector<std::uint8_t>& mipChain(ColorSpace space) { return mipChains[static_cast<std::size_t>(space)]; }
+  [[nodiscard]] const std::vector<std::uint8_t>& mipChain(ColorSpace space) const {
+    return mipChains[static_cast<std::size_t>(space)];
+  }
 };
 
 enum class Filter : std::uint8_t { Nearest, Linear };
@@ -92,6 +113,21 @@ struct Material {
   TextureSlot occlusion;  // R channel
   TextureSlot emissive;
 };
+
+// A material's five texture slots in the order of their descriptor bindings, each with the colour space
+// it is sampled in: the one place that says which slot is sRGB (the loader's mip chains and the uploader's
+// image formats both follow it).
+struct MaterialTextureSlot {
+  const TextureSlot* slot;
+  ColorSpace colorSpace;
+};
+inline std::array<MaterialTextureSlot, 5> materialTextureSlots(const Material& material) {
+  return {{{&material.baseColor, ColorSpace::Srgb},
+           {&material.metallicRoughness, ColorSpace::Linear},
+           {&material.normal, ColorSpace::Linear},
+           {&material.occlusion, ColorSpace::Linear},
+           {&material.emissive, ColorSpace::Srgb}}};
+}
 
 // A triangle list inside the global vertex/index arrays. Indices are relative to vertexOffset.
 struct Primitive {

@@ -79,7 +79,8 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     gpuScene.vertices = std::move(vertices).value();
     const std::size_t indexBytes = std::max<std::size_t>(cpu.indices.size(), 1) * sizeof(std::uint32_t);
     auto indices = gpu::Buffer::create(context, {.size = indexBytes,
-                                                 .usage = VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                 .usage = VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                  .category = gpu::MemoryCategory::Geometry,
                                                  .name = cpu.name + " indices"});
     if (!indices) return indices.error();
@@ -161,7 +162,8 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
   gpuScene.materials = std::move(materialBuffer).value();
   SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.materials, 0, bytesOf(materialData)));
 
-  const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+  // Compute too: the visibility path's material resolve samples the same sets (passes/visibility).
+  const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   gpuScene.materialTable = gpu::DescriptorTable(
       context,
       {{shared::kBaseColorTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment},
@@ -216,7 +218,9 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
           .mirrored = instance.mirrored,
           .alphaMode = material.alphaMode,
       };
-      (material.alphaMode == scene::AlphaMode::Blend ? gpuScene.blendDraws : gpuScene.opaqueDraws).push_back(draw);
+      std::vector<GpuDraw>& list = material.alphaMode == scene::AlphaMode::Blend ? gpuScene.blendDraws : gpuScene.opaqueDraws;
+      draw.drawIndex = static_cast<std::uint32_t>(list.size());
+      list.push_back(draw);
     }
   }
   gpuScene.lights = cpu.lights;

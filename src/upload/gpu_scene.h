@@ -26,6 +26,7 @@ struct GpuDraw {
   bool doubleSided = false;
   bool mirrored = false;
   scene::AlphaMode alphaMode = scene::AlphaMode::Opaque;
+  std::uint32_t drawIndex = 0;  // position in its list (opaqueDraws or blendDraws): the visibility buffer's draw id
 };
 
 struct UploadTimings {
@@ -55,7 +56,7 @@ class GpuScene {
                                  const UploadOptions& options = {});
 
   gpu::Buffer vertices;
-  gpu::Buffer indices;
+  gpu::Buffer indices;   // also a storage buffer: the visibility path's resolve fetches triangles from it
   gpu::Buffer materials;  // MaterialData[]
   std::vector<gpu::Image> textures;
   std::vector<gpu::UniqueSampler> samplers;  // [0] is the default sampler

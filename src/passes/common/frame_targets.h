@@ -14,6 +14,7 @@ struct TargetImage {
   frame::ImageHandle handle;
   VkImage image = VK_NULL_HANDLE;
   VkImageView view = VK_NULL_HANDLE;
+  VkImageView storageView = VK_NULL_HANDLE;  // for storage access (albedo: its RGBA8_UNORM view)
   VkFormat format = VK_FORMAT_UNDEFINED;
 };
 
@@ -27,6 +28,7 @@ struct FrameTargets {
   TargetImage hdr;         // R16G16B16A16_SFLOAT: lit scene
   TargetImage output;      // the tone-mapped image (offscreen or swapchain)
   TargetImage shadowMap;   // D32_SFLOAT array, one layer per cascade
+  TargetImage visibility;  // R32_UINT visibility ids (shared/visibility_types.h); no handle without that path
   std::vector<VkImageView> shadowCascadeViews;  // one 2D view per layer, for rendering
   VkExtent2D shadowExtent{};
 };

@@ -74,6 +74,7 @@ void drawScene(VkCommandBuffer commandBuffer, VkPipelineLayout layout, const upl
         .vertexAddress = scene.vertices.address(),
         .materialIndex = draw->material,
         .cascadeIndex = cascadeIndex,
+        .drawIndex = draw->drawIndex,
     };
     vkCmdPushConstants(commandBuffer, layout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT, 0,

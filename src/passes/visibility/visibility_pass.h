@@ -1,0 +1,74 @@
+// The visibility buffer path of the G-buffer: rasterize ids, resolve materials in compute.
+//
+// On the H100 only a few multiprocessors run fragment work, and the rasterized G-buffer's material
+// evaluation (five texture reads, the TBN, the material table) is what its frame waits on (docs/PERF.md).
+// This path rasterizes only depth plus a 32-bit id per pixel (visibility.frag: draw index and primitive),
+// then does the material work in compute on every multiprocessor:
+//
+//   visibility       raster: depth (replaces the depth prepass) + R32_UINT ids, alpha mask applied here
+//   visibility clears transfer: zero the material bins; clear the G-buffer (pixels no surface covers)
+//   material count   compute, per 8x8 tile: count the tiles each material appears in
+//   material offsets compute, one workgroup: prefix sum -> each material's tile range + indirect dispatch
+//   material scatter compute, per tile: append the tile to each of its materials' ranges
+//   material resolve compute, one indirect dispatch per visible material with its texture set bound
+//                    (lavapipe has no descriptor indexing): rebuild the triangle, interpolate with
+//                    analytic derivatives, write the same G-buffer texels as gbuffer.frag
+//
+// The G-buffer it leaves is the rasterized path's (same formats, same surfaceTexel()); the lighting and
+// later passes do not know which path ran. Requires DeviceCapabilities::visibilityBuffer and a scene whose
+// ids fit 32 bits (supportsScene()); elsewhere the renderer uses the depth prepass + gbuffer passes.
+#pragma once
+
+#include <string>
+
+#include "core/result.h"
+#include "frame/render_graph.h"
+#include "gpu/descriptors.h"
+#include "gpu/pipelines.h"
+#include "passes/common/frame_targets.h"
+#include "passes/common/pass_frame.h"
+
+namespace salamander::passes {
+
+// How a scene's ids are split: (drawIndex << primitiveBits) | primitive, never equal to kVisibilityNone.
+struct VisibilityIdLayout {
+  std::uint32_t primitiveBits = 0;
+};
+// The split for `scene`, or an error saying why its ids do not fit (too many draws or triangles per draw).
+Result<VisibilityIdLayout> visibilityIdLayout(const upload::GpuScene& scene);
+
+class VisibilityPass {
+ public:
+  static Result<VisibilityPass> create(gpu::GpuContext& context, const SharedLayouts& layouts,
+                                       const upload::GpuScene& scene);
+
+  // (Re)binds the targets and sizes the tile list for their extent. No frame may be in flight.
+  Status bindTargets(const FrameTargets& targets);
+  // Declares the six passes above. `targets.visibility` must be valid.
+  void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame);
+  // After the graph ran: the bins' and tiles' last accesses, for the next frame's first writes to wait on.
+  void finishFrame(const frame::RenderGraph& graph);
+
+  [[nodiscard]] VkDeviceSize bufferBytes() const { return drawTable_.size() + bins_.size() + tiles_.size(); }
+
+ private:
+  gpu::GpuContext* context_ = nullptr;
+  const upload::GpuScene* scene_ = nullptr;
+  VisibilityIdLayout ids_;
+  std::uint32_t materialCount_ = 0;
+  std::uint32_t tileCapacity_ = 0;
+  gpu::Buffer drawTable_;  // DrawData per opaque draw, static
+  gpu::Buffer bins_;       // MaterialBin per material
+  gpu::Buffer tiles_;      // packed tile coordinates, sized for the extent
+  gpu::DescriptorTable setTable_;  // set 2
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  gpu::UniquePipelineLayout rasterLayout_;
+  gpu::UniquePipelineLayout computeLayout_;
+  gpu::UniquePipeline opaquePipeline_, maskPipeline_;
+  gpu::UniquePipeline countPipeline_, offsetsPipeline_, scatterPipeline_, resolvePipeline_;
+  frame::BufferHandle binsHandle_, tilesHandle_;
+  frame::AccessState binsState_, tilesState_;
+  std::vector<std::uint32_t> visibleMaterials_;  // this frame's, sorted; valid until the graph executed
+};
+
+}  // namespace salamander::passes
