@@ -94,6 +94,8 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--ibl-intensity", options.settings.iblIntensity, "scale of image-based lighting (default 1)");
     command.add_flag("!--no-ibl", options.settings.imageBasedLighting, "disable image-based lighting");
     command.add_flag("!--no-shadows", options.settings.shadows, "disable sun shadows");
+    command.add_flag("!--no-shadow-cache", options.settings.shadowCache,
+                     "render every shadow cascade every frame (default: keep cascades whose matrix did not change)");
     command.add_flag("!--no-multiscatter", options.settings.multiScatter, "disable multi-scatter energy compensation");
     command.add_flag("--gamma-output", options.settings.gammaOutput,
                      "encode the output with plain gamma 2.2 like the Khronos Sample Viewer (instead of sRGB)");

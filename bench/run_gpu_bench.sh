@@ -5,7 +5,7 @@
 # .gpu/env.sh has been sourced. Every configuration writes OUT_DIR/results/<name>.json (report) and
 # <name>.benchmark.json (Google Benchmark format) and its stdout to <name>.txt; results are packed
 # into OUT_DIR/results.tgz (the device returns at most 8 files) and a summary table is printed last.
-# SET picks a group: main (default), quick, profile, draco. `draco` uses the Draco/WebP Sponza
+# SET picks a group: main (default), quick, profile, draco, draco-check, visibility. `draco` uses the Draco/WebP Sponza
 # (.gpu/assets/sponza_cd.glb, 4 MB, 512-px textures like Granite's run in ../shared/device/README.md) with
 # BenchCamera's pose given explicitly, for when the decoded Sponza does not fit the 64 MiB carry limit; it
 # also renders one image in each device profile (src/gpu/device_features.h) and compares them.
@@ -58,7 +58,23 @@ draco_images() {
   cmp "$out/results/image-core.png" "$out/results/image-vulkan12-no-bda.png" && echo "profiles: identical images"
 }
 
+# The G-buffer paths (passes/visibility), timed and as images (compared by mean absolute difference).
+visibility_checks() {
+  draco_run draco-4k-1024-visibility 3840x2160 1024 compute 200 10 --gbuffer visibility
+  draco_run draco-4k-1024-raster 3840x2160 1024 compute 200 10 --gbuffer raster
+  draco_run draco-1080p-1024-visibility 1920x1080 1024 compute 200 10 --gbuffer visibility
+  for path in raster visibility; do
+    "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 --gbuffer $path \
+      --out "$out/results/image-gbuffer-$path.png" > "$out/results/image-gbuffer-$path.txt" 2>&1
+    echo "image gbuffer $path rc=$?"
+  done
+  python3 scripts/png_difference.py "$out/results/image-gbuffer-raster.png" "$out/results/image-gbuffer-visibility.png"
+}
+
 case "$set_name" in
+  visibility)
+    visibility_checks
+    ;;
   draco)
     draco_run draco-4k-1024-compute 3840x2160 1024 compute 200 10
     draco_run draco-4k-1024-fragment 3840x2160 1024 fragment 8 2

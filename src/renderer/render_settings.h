@@ -29,6 +29,10 @@ struct RenderSettings {
   float exposureEv = 0.0f;  // output = tonemap(color * 2^EV)
   SunSettings sun;
   bool shadows = true;
+  // Keep shadow cascades whose matrix did not change (passes/shadow/shadow_cache.h): cascades snap to
+  // 64-texel steps with a 64-texel margin, so a still or slowly moving camera re-renders none. Off: every
+  // cascade every frame, snapped to single texels (the full-quality fit).
+  bool shadowCache = true;
   bool imageBasedLighting = true;
   float iblIntensity = 1.0f;
   bool multiScatter = true;

@@ -67,7 +67,7 @@ std::vector<RenderTargets::Target> RenderTargets::targetList() const {
           {&shadowMap_, &FrameTargets::shadowMap},   {&visibility_, &FrameTargets::visibility}};
 }
 
-void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& targets) const {
+void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& targets, bool keepShadowMap) const {
   targets.extent = extent_;
   const auto list = targetList();
   for (std::size_t index = 0; index < list.size(); ++index) {
@@ -78,7 +78,8 @@ void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& 
       continue;
     }
     frame::AccessState initial = lastStates_[index];
-    initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;  // fully rewritten every frame
+    // Fully rewritten every frame, except the shadow map's cached cascades.
+    if (!(keepShadowMap && list[index].image == &shadowMap_)) initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;
     target.handle = graph.importImage({.name = image.name(), .image = image.handle(), .range = image.fullRange(),
                                        .initial = initial});
     target.image = image.handle();

@@ -21,7 +21,8 @@ class RenderTargets {
                                       bool visibilityBuffer);
 
   // Imports every target into `graph` (layout UNDEFINED: discarded) and fills `targets` (not the output).
-  void importInto(frame::RenderGraph& graph, passes::FrameTargets& targets) const;
+  // With `keepShadowMap` the shadow map keeps its layout and contents (cached cascades: ShadowCache).
+  void importInto(frame::RenderGraph& graph, passes::FrameTargets& targets, bool keepShadowMap = false) const;
   // Remembers the final states after the graph ran, for the next frame's import.
   void rememberStates(const frame::RenderGraph& graph, const passes::FrameTargets& targets);
 

@@ -140,6 +140,7 @@ Status Renderer::resize(VkExtent2D extent) {
   auto targets = RenderTargets::create(context_, extent, options_.shadowResolution, visibilityPass_.has_value());
   if (!targets) return targets.error();
   targets_ = std::move(targets).value();
+  shadowCache_.invalidate();
   // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
   frame::RenderGraph scratch;
   targets_.importInto(scratch, frameTargets_);
@@ -210,7 +211,8 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
                                                          .shadowDistance = std::max(shadowDistance, camera.znear * 4.0f),
                                                          .towardsSun = towardsSun,
                                                          .sceneBounds = scene_.bounds,
-                                                         .resolution = options_.shadowResolution});
+                                                         .resolution = options_.shadowResolution,
+                                                         .cacheSnapTexels = settings.shadowCache ? 64u : 0u});
   for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
     u.cascadeViewProjection[cascade] = cascades.viewProjection[cascade];
     u.cascadeSplits[static_cast<int>(cascade)] = cascades.splitDistance[cascade];
@@ -282,10 +284,18 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   passFrame_.frameSet = slots_[slot].set;
   passFrame_.environmentSet = environmentSet_;
   passFrame_.uniforms = &uniforms_;
-  targets_.importInto(graph, frameTargets_);
+  // Shadows off: the layers are cleared every frame and nothing is cached.
+  const bool shadows = (uniforms_.flags & shared::kFlagShadows) != 0;
+  std::array<glm::mat4, shared::kCascadeCount> cascadeMatrices{};
+  for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
+    cascadeMatrices[cascade] = uniforms_.cascadeViewProjection[cascade];
+  }
+  const bool keepShadowMap = shadows && settings.shadowCache && shadowCache_.holdsContents();
+  passFrame_.cascadesToRender = shadowCache_.cascadesToRender(cascadeMatrices, shadows && settings.shadowCache);
+  targets_.importInto(graph, frameTargets_, keepShadowMap);
   frameTargets_.output = output;
 
-  shadowPass_.addTo(graph, frameTargets_, passFrame_, (uniforms_.flags & shared::kFlagShadows) != 0);
+  shadowPass_.addTo(graph, frameTargets_, passFrame_, shadows);
   gbufferPath_ = settings.gbuffer == GBufferPath::Visibility && visibilityPass_ ? GBufferPath::Visibility : GBufferPath::Raster;
   if (gbufferPath_ == GBufferPath::Visibility) {
     visibilityPass_->addTo(graph, frameTargets_, passFrame_);

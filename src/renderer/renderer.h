@@ -21,6 +21,7 @@
 #include "passes/gbuffer/gbuffer_pass.h"
 #include "passes/ibl_bake/environment.h"
 #include "passes/lighting/lighting_pass.h"
+#include "passes/shadow/shadow_cache.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/skybox/skybox_pass.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -66,6 +67,8 @@ class Renderer {
   [[nodiscard]] bool visibilityAvailable() const { return visibilityPass_.has_value(); }
   // The G-buffer path the last buildFrame() used.
   [[nodiscard]] GBufferPath gbufferPath() const { return gbufferPath_; }
+  // The shadow cascades the last buildFrame() rendered (bit i: cascade i); the others were kept.
+  [[nodiscard]] std::uint32_t cascadesRendered() const { return passFrame_.cascadesToRender; }
 
  private:
   Renderer(gpu::GpuContext& context, const upload::GpuScene& scene, const passes::Environment& environment)
@@ -92,6 +95,7 @@ class Renderer {
 
   RenderTargets targets_;
   passes::ShadowPass shadowPass_;
+  passes::ShadowCache shadowCache_;  // invalidated whenever the targets are recreated
   passes::DepthPrepass depthPrepass_;
   passes::GBufferPass gbufferPass_;
   passes::LightingPass lightingPass_;

@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "passes/shadow/cascades.h"
+#include "passes/shadow/shadow_cache.h"
 
 namespace salamander::passes {
 namespace {
@@ -68,9 +69,14 @@ TEST(CascadesTest, SplitsIncreaseAndTheLastEndsAtTheShadowDistance) {
 }
 
 TEST(CascadesTest, EachCascadeContainsItsSliceOfTheViewFrustumAndTheScenesCasters) {
+  // Also with the cache's coarse snapping (CascadeInput::cacheSnapTexels), at camera positions all over a
+  // snap step, so that the centre sits anywhere within it.
+  for (const std::uint32_t snap : {0u, 64u})
+  for (const float nudge : {0.0f, 0.37f, 0.71f})
   for (const glm::vec3 towardsSun : {glm::vec3(0.4f, 0.6f, 0.5f), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(-0.9f, 0.2f, 0.1f)}) {
-    CascadeInput input = inputFor({-6.0f, 4.5f, 9.5f}, {0.0f, 3.4f, 0.0f});
+    CascadeInput input = inputFor(glm::vec3(-6.0f, 4.5f, 9.5f) + nudge, glm::vec3(0.0f, 3.4f, 0.0f) + nudge);
     input.towardsSun = glm::normalize(towardsSun);
+    input.cacheSnapTexels = snap;
     const Cascades cascades = fitCascades(input);
     float from = input.znear;
     for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
@@ -134,6 +140,38 @@ TEST(CascadesTest, TexelSnappingMovesAFixedPointByWholeTexelsWhenTheCameraTransl
   EXPECT_GT(movedTexels, 0) << "the camera moved far enough that some cascade must have shifted";
 }
 
+// Cached cascades (the shadow pass re-renders only cascades whose matrix changed): with 64-texel snapping,
+// a camera creeping 1 mm a step changes each cascade's matrix at most once over 40 steps (it crosses at
+// most one snap boundary: every step is far below 64 texels), while exact texel snapping changes the
+// nearest cascade many times over the same path.
+TEST(CascadesTest, CachedCascadesKeepTheirMatricesWhileTheCameraMovesLessThanTheirSnap) {
+  const glm::vec3 eye{-6.0f, 4.5f, 9.5f};
+  const glm::vec3 target{0.0f, 3.4f, 0.0f};
+  auto changesAlongPath = [&](std::uint32_t snap) {
+    std::array<int, shared::kCascadeCount> changes{};
+    CascadeInput input = inputFor(eye, target);
+    input.cacheSnapTexels = snap;
+    Cascades previous = fitCascades(input);
+    for (int step = 1; step <= 40; ++step) {
+      const glm::vec3 offset = glm::vec3(0.001f, 0.0f, -0.0005f) * static_cast<float>(step);
+      input = inputFor(eye + offset, target + offset);
+      input.cacheSnapTexels = snap;
+      const Cascades moved = fitCascades(input);
+      for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
+        if (moved.viewProjection[cascade] != previous.viewProjection[cascade]) ++changes[cascade];
+      }
+      previous = moved;
+    }
+    return changes;
+  };
+  const auto cached = changesAlongPath(64);
+  const auto exact = changesAlongPath(0);
+  for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
+    EXPECT_LE(cached[cascade], 1) << "cascade " << cascade;
+  }
+  EXPECT_GT(exact[0], 5) << "without the coarse snap the nearest cascade follows the camera texel by texel";
+}
+
 TEST(CascadesTest, CascadeSizesDoNotChangeWhenTheCameraRotates) {
   const glm::vec3 eye{2.0f, 3.0f, 5.0f};
   const Cascades start = fitCascades(inputFor(eye, eye + glm::vec3(0.0f, -0.2f, -1.0f)));
@@ -170,6 +208,35 @@ TEST(CascadesTest, StraightDownSunAndEmptySceneStayFinite) {
       for (int row = 0; row < 4; ++row) EXPECT_TRUE(std::isfinite(cascades.viewProjection[cascade][column][row]));
     }
   }
+}
+
+}  // namespace
+}  // namespace salamander::passes
+
+namespace salamander::passes {
+namespace {
+
+std::array<glm::mat4, shared::kCascadeCount> matricesWith(float value) {
+  std::array<glm::mat4, shared::kCascadeCount> matrices{};
+  for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) matrices[cascade] = glm::mat4(value + float(cascade));
+  return matrices;
+}
+
+TEST(ShadowCacheTest, RendersOnlyCascadesWhoseMatrixChanged) {
+  ShadowCache cache;
+  auto matrices = matricesWith(1.0f);
+  EXPECT_EQ(cache.cascadesToRender(matrices, true), ShadowCache::kAllCascades) << "nothing is cached at first";
+  EXPECT_TRUE(cache.holdsContents());
+  EXPECT_EQ(cache.cascadesToRender(matrices, true), 0u) << "unchanged matrices keep every layer";
+  matrices[2][3][0] += 0.5f;
+  EXPECT_EQ(cache.cascadesToRender(matrices, true), 1u << 2);
+  EXPECT_EQ(cache.cascadesToRender(matrices, true), 0u);
+  cache.invalidate();
+  EXPECT_FALSE(cache.holdsContents());
+  EXPECT_EQ(cache.cascadesToRender(matrices, true), ShadowCache::kAllCascades) << "invalidated: all again";
+  EXPECT_EQ(cache.cascadesToRender(matrices, false), ShadowCache::kAllCascades) << "caching off renders all";
+  EXPECT_FALSE(cache.holdsContents());
+  EXPECT_EQ(cache.cascadesToRender(matrices, true), ShadowCache::kAllCascades) << "caching back on: nothing kept";
 }
 
 }  // namespace

@@ -26,6 +26,7 @@ struct PassFrame {
   std::vector<const upload::GpuDraw*> opaqueDraws;  // OPAQUE + MASK, frustum-culled, front to back
   std::vector<const upload::GpuDraw*> blendDraws;   // BLEND, back to front
   std::vector<std::vector<const upload::GpuDraw*>> cascadeDraws;  // shadow casters per cascade
+  std::uint32_t cascadesToRender = 0;  // bit i: cascade i is rendered this frame, the others keep their layer
 };
 
 }  // namespace salamander::passes

@@ -56,11 +56,18 @@ Cascades fitCascades(const CascadeInput& input) {
     radius = std::ceil(radius * 16.0f) / 16.0f;  // quantized so float noise never changes the texel size
     const glm::vec3 centerWorld = glm::vec3(cameraToWorld * glm::vec4(0.0f, 0.0f, -centerDistance, 1.0f));
 
-    // Snap the centre to the texel grid in light space.
-    const float texel = 2.0f * radius / static_cast<float>(input.resolution);
+    // Snap the centre to the texel grid in light space (to steps of `snap` texels, with that margin added
+    // around the sphere: texel = 2 (radius + snap texel) / resolution).
+    const float snap = static_cast<float>(std::min(input.cacheSnapTexels, input.resolution / 4));
+    const float texel = 2.0f * radius / (static_cast<float>(input.resolution) - 2.0f * snap);
+    const float step = std::max(snap, 1.0f) * texel;
+    radius += snap * texel;
     glm::vec3 centerLight = glm::vec3(lightRotation * glm::vec4(centerWorld, 1.0f));
-    centerLight.x = std::floor(centerLight.x / texel) * texel;
-    centerLight.y = std::floor(centerLight.y / texel) * texel;
+    centerLight.x = std::floor(centerLight.x / step) * step;
+    centerLight.y = std::floor(centerLight.y / step) * step;
+    // Cached: depth too, or the depth range below would follow the camera wherever the sphere reaches past
+    // the scene along the light (the margin covers the offset along z as it does across).
+    if (snap > 0.0f) centerLight.z = std::floor(centerLight.z / step) * step;
 
     // Light view looks down -Z: visible z range is [sceneMinimum, sceneMaximum] in light space; the ortho
     // near/far are distances along -Z, so they negate.
