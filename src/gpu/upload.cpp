@@ -108,19 +108,51 @@ Status Uploader::uploadBuffer(const Buffer& destination, VkDeviceSize destinatio
   return success();
 }
 
-Status Uploader::uploadImage(const Image& destination, std::span<const std::uint8_t> pixels, bool generateMips) {
-  const Buffer* staging = nullptr;
-  auto offset = reserve(pixels.size(), 16, &staging);
-  if (!offset) return offset.error();
-  std::memcpy(staging->mapped() + *offset, pixels.data(), pixels.size());
-  staging->flush(*offset, pixels.size());
-  VkCommandBuffer commandBuffer = commands();
+Status Uploader::uploadImage(const Image& destination, std::span<const std::uint8_t> levelZero, bool generateMips) {
+  SALAMANDER_CHECK(!generateMips, "the uploader no longer generates mips; pass them (scene/mip_chain.h)");
+  return uploadImage(destination, levelZero, std::span<const std::uint8_t>{});
+}
+
+Status Uploader::uploadImage(const Image& destination, std::span<const std::uint8_t> levelZero,
+                             std::span<const std::uint8_t> laterLevels) {
   const VkImageSubresourceRange all = destination.fullRange();
   const std::uint32_t mips = destination.mipLevels();
   const std::uint32_t layers = destination.layers();
+  const VkExtent2D extent = destination.extent();
+  const std::uint64_t texels = std::uint64_t{extent.width} * extent.height * layers;
+  SALAMANDER_CHECK(texels > 0 && !levelZero.empty() && levelZero.size() % texels == 0,
+                   "mip 0 does not match the image's size");
+  const std::uint64_t texelBytes = levelZero.size() / texels;
+  // One region a level given; the levels follow each other in staging as they do in the two spans.
+  std::vector<VkBufferImageCopy> regions;
+  std::uint64_t levelOffset = 0;
+  for (std::uint32_t mip = 0; mip < mips && levelOffset < levelZero.size() + laterLevels.size(); ++mip) {
+    const std::uint32_t width = std::max(1u, extent.width >> mip);
+    const std::uint32_t height = std::max(1u, extent.height >> mip);
+    regions.push_back({
+        .bufferOffset = levelOffset,  // made absolute below
+        .imageSubresource = {.aspectMask = all.aspectMask, .mipLevel = mip, .baseArrayLayer = 0, .layerCount = layers},
+        .imageExtent = {width, height, 1},
+    });
+    levelOffset += std::uint64_t{width} * height * layers * texelBytes;
+  }
+  SALAMANDER_CHECK(levelOffset == levelZero.size() + laterLevels.size(),
+                   "the mip levels given do not end at a level's end");
 
-  auto barrier = [&](std::uint32_t baseMip, std::uint32_t mipCount, VkImageLayout from, VkImageLayout to,
-                     VkPipelineStageFlags2 sourceStage, VkAccessFlags2 sourceAccess, VkPipelineStageFlags2 destinationStage,
+  const Buffer* staging = nullptr;
+  auto offset = reserve(levelOffset, 16, &staging);
+  if (!offset) return offset.error();
+  std::memcpy(staging->mapped() + *offset, levelZero.data(), levelZero.size());
+  if (!laterLevels.empty()) {
+    std::memcpy(staging->mapped() + *offset + levelZero.size(), laterLevels.data(), laterLevels.size());
+  }
+  staging->flush(*offset, levelOffset);
+  for (VkBufferImageCopy& region : regions) region.bufferOffset += *offset;
+  VkCommandBuffer commandBuffer = commands();
+
+  // Over every mip and layer.
+  auto barrier = [&](VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 sourceStage,
+                     VkAccessFlags2 sourceAccess, VkPipelineStageFlags2 destinationStage,
                      VkAccessFlags2 destinationAccess) {
     VkImageMemoryBarrier2 imageBarrier{
         .sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
@@ -133,7 +165,7 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
         .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
         .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
         .image = destination.handle(),
-        .subresourceRange = {.aspectMask = all.aspectMask, .baseMipLevel = baseMip, .levelCount = mipCount,
+        .subresourceRange = {.aspectMask = all.aspectMask, .baseMipLevel = 0, .levelCount = mips,
                              .baseArrayLayer = 0, .layerCount = layers},
     };
     VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
@@ -141,57 +173,17 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
     gpu::deviceCommands().pipelineBarrier2(commandBuffer, &dependency);
   };
 
-  // ALL_TRANSFER: the copy writes mip 0 and the blits below write the other mips.
-  barrier(0, mips, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
-          VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  VkBufferImageCopy copy{
-      .bufferOffset = *offset,
-      .imageSubresource = {.aspectMask = all.aspectMask, .mipLevel = 0, .baseArrayLayer = 0, .layerCount = layers},
-      .imageExtent = {destination.extent().width, destination.extent().height, 1},
-  };
+  // Every mip to TRANSFER_DST (those not given too: one range, and their contents are the caller's), the
+  // copy, then every mip to SHADER_READ_ONLY for the material and environment samplers.
+  barrier(VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+          VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
   vkCmdCopyBufferToImage(commandBuffer, staging->handle(), destination.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         1, &copy);
-  std::int32_t width = static_cast<std::int32_t>(destination.extent().width);
-  std::int32_t height = static_cast<std::int32_t>(destination.extent().height);
-  const std::uint32_t generated = generateMips ? mips : 1;
-  for (std::uint32_t mip = 1; mip < generated; ++mip) {
-    barrier(mip - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
-            VK_ACCESS_2_TRANSFER_READ_BIT);
-    const std::int32_t nextWidth = std::max(1, width / 2);
-    const std::int32_t nextHeight = std::max(1, height / 2);
-    VkImageBlit2 region{
-        .sType = VK_STRUCTURE_TYPE_IMAGE_BLIT_2,
-        .srcSubresource = {.aspectMask = all.aspectMask, .mipLevel = mip - 1, .baseArrayLayer = 0, .layerCount = layers},
-        .srcOffsets = {{0, 0, 0}, {width, height, 1}},
-        .dstSubresource = {.aspectMask = all.aspectMask, .mipLevel = mip, .baseArrayLayer = 0, .layerCount = layers},
-        .dstOffsets = {{0, 0, 0}, {nextWidth, nextHeight, 1}},
-    };
-    VkBlitImageInfo2 blit{
-        .sType = VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2,
-        .srcImage = destination.handle(),
-        .srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-        .dstImage = destination.handle(),
-        .dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-        .regionCount = 1,
-        .pRegions = &region,
-        .filter = VK_FILTER_LINEAR,
-    };
-    gpu::deviceCommands().blitImage2(commandBuffer, &blit);
-    width = nextWidth;
-    height = nextHeight;
-  }
-  // Mips 0..generated-2 are TRANSFER_SRC, the last generated one (and any not generated) TRANSFER_DST.
-  if (generated > 1) {
-    barrier(0, generated - 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-            VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
-            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-  }
-  barrier(generated - 1, mips - (generated - 1), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         static_cast<std::uint32_t>(regions.size()), regions.data());
+  barrier(VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+          VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
           VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
           VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-  bytesUploaded_ += pixels.size();
+  bytesUploaded_ += levelOffset;
   return success();
 }
 

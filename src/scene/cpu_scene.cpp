@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scene/mip_chain.h"
+
 namespace salamander::scene {
 namespace {
 
@@ -135,6 +137,12 @@ bool validateScene(const CpuScene& scene, std::string* problem) {
     if (std::uint64_t{image.width} * image.height * 4 != image.rgba8.size()) {
       return fail(problem, fmt::format("image {}: {}x{} does not match its {} bytes", index, image.width,
                                        image.height, image.rgba8.size()));
+    }
+    for (const std::vector<std::uint8_t>& chain : image.mipChains) {
+      if (!chain.empty() && chain.size() != mipChainBytes(image.width, image.height)) {
+        return fail(problem, fmt::format("image {}: a mip chain of {} bytes for {}x{}", index, chain.size(),
+                                         image.width, image.height));
+      }
     }
   }
   for (std::size_t index = 0; index < scene.nodes.size(); ++index) {

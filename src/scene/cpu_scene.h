@@ -1,7 +1,8 @@
 // CpuScene: everything a scene file (or the default-scene generator) produces, in memory, before any GPU
 // upload. This module never includes Vulkan. Invariants (established by every producer, checked by
 // validateScene): every index is < the primitive's vertexCount; every material/texture/image/sampler
-// index is -1 or in range; positions, lights and transforms are finite; instances are flattened in world space.
+// index is -1 or in range; positions, lights and transforms are finite; instances are flattened in world space;
+// an image's mip chains are empty or of its chain's size.
 #pragma once
 
 #include <array>
@@ -41,7 +42,9 @@ enum class ColorSpace : std::uint8_t { Srgb = 0, Linear = 1 };
 inline constexpr std::size_t kColorSpaceCount = 2;
 // A set of colour spaces: bit (1 << ColorSpace) for each member.
 using ColorSpaces = std::uint8_t;
-constexpr ColorSpaces colorSpaceBit(ColorSpace space) { return static_cast<ColorSpaces>(1u << static_cast<unsigned>(space)); }
+constexpr ColorSpaces colorSpaceBit(ColorSpace space) {
+  return static_cast<ColorSpaces>(1u << static_cast<unsigned>(space));
+}
 inline constexpr ColorSpaces kAllColorSpaces = 0b11;
 
 // A decoded image, always RGBA8. Whether it is sRGB or linear depends on the material slot that uses it
@@ -59,7 +62,9 @@ struct Image {
   std::array<std::vector<std::uint8_t>, kColorSpaceCount> mipChains;
   bool isFallback = false;  // true when the file was missing/undecodable and a checker was substituted
 
-  [[nodiscard]] std::vector<std::uint8_t>& mipChain(ColorSpace space) { return mipChains[static_cast<std::size_t>(space)]; }
+  [[nodiscard]] std::vector<std::uint8_t>& mipChain(ColorSpace space) {
+    return mipChains[static_cast<std::size_t>(space)];
+  }
   [[nodiscard]] const std::vector<std::uint8_t>& mipChain(ColorSpace space) const {
     return mipChains[static_cast<std::size_t>(space)];
   }

@@ -3,8 +3,12 @@
 // missing or does not decode becomes an 8x8 magenta/black checker with Image::isFallback set and one warning:
 // a broken texture must not stop a scene from loading.
 //
+// The worker that decodes an image also makes its mip chains, one per colour space the materials sample it
+// in (scene/mip_chain.h): on the worker threads, in parallel, and once, since the cache stores them too.
+//
 // With the texture cache (texture_cache.h) a worker looks its image up before reading or decoding it and
-// stores what it decoded; fallback checkers are never cached, so a fixed file is picked up on the next load.
+// stores what it decoded with its chains; fallback checkers are never cached, so a fixed file is picked up
+// on the next load.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -20,6 +24,7 @@
 #include "core/log.h"
 #include "scene/gltf_internal.h"
 #include "scene/image_guards.h"
+#include "scene/mip_chain.h"
 
 namespace salamander::scene::gltf {
 namespace {
@@ -206,6 +211,8 @@ struct ImageDecoder::State {
       if (index >= encoded.size()) break;
       try {
         decoded[index] = decodeThroughCache(index);
+        // Where decodeThroughCache did not (no cache or no key); a hit brings its chains, a miss made them.
+        if (decoded[index]) generateMipChains(*decoded[index], encoded[index].colorSpaces);
       } catch (const std::exception& exception) {  // e.g. std::bad_alloc for a huge image
         decoded[index].reset();
         problems[index] = fmt::format("decoding failed ({})", exception.what());
@@ -224,6 +231,7 @@ struct ImageDecoder::State {
       key = textureCacheKeyForFile(image.file);  // nothing for a missing file: decode() reports it
     }
     if (!key) return decode(image, problems[index]);
+    key->colorSpaces = image.colorSpaces;
     CacheOutcome& outcome = cacheOutcomes[index];
     Image cached;
     const TextureCacheLookup lookup = cache->read(*key, cached, &outcome.corruptProblem);
@@ -239,7 +247,9 @@ struct ImageDecoder::State {
       outcome.corruptProblem.clear();
     }
     std::optional<Image> result = decode(image, problems[index]);
-    if (result && key->settled) outcome.written = cache->write(*key, *result, &outcome.writeProblem);
+    if (!result) return result;
+    generateMipChains(*result, image.colorSpaces);
+    if (key->settled) outcome.written = cache->write(*key, *result, &outcome.writeProblem);
     return result;
   }
 
@@ -316,6 +326,7 @@ double ImageDecoder::finish(std::vector<Image>& images, Warnings& warnings) {
     warnings.add(fmt::format("image {} '{}' ({}): {}; using a magenta/black checker instead", index, encoded.name,
                              encoded.source, state.problems[index]));
     images.push_back(makeCheckerImage(encoded.name));
+    generateMipChains(images.back(), encoded.colorSpaces);
   }
   return std::chrono::duration<double, std::milli>(end - state.start).count();
 }

@@ -168,6 +168,9 @@ struct EncodedImage {
   // The texture cache identity of an embedded image ("<container>#image N"); empty for a file, whose
   // cache key is its own path, size and modification time.
   std::string cacheIdentity;
+  // The colour spaces the materials sample the image in: the decoder makes (or the cache gives) a mip
+  // chain for each (scene/mip_chain.h).
+  ColorSpaces colorSpaces = 0;
 };
 
 // Takes the encoded bytes out of `model` (moved, not copied). `container` is the loaded .gltf/.glb, named
@@ -186,9 +189,10 @@ struct TextureCacheStatistics {
 };
 
 // Decodes `images` on `threadCount` worker threads, started by the constructor, so the caller can convert
-// geometry meanwhile. The destructor cancels and joins (an early error return must not wait for decoding).
+// geometry meanwhile; the same workers make each image's mip chains (EncodedImage::colorSpaces). The
+// destructor cancels and joins (an early error return must not wait for decoding).
 // With a `cache` (which must outlive the decoder), each worker first looks its image up there and stores
-// what it decoded; the cache never changes the decoded pixels, only how fast they arrive.
+// what it decoded with its chains; the cache never changes the pixels, only how fast they arrive.
 class ImageDecoder {
  public:
   ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache = nullptr);

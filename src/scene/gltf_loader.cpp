@@ -15,6 +15,7 @@
 
 #include "core/log.h"
 #include "scene/gltf_loader.h"
+#include "scene/mip_chain.h"
 
 namespace salamander::scene {
 namespace {
@@ -170,6 +171,12 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   if (!parseWarning.empty()) warnings.add(fmt::format("tinygltf: {}", trimmed(parseWarning)));
   scene.timings.parseMs = millisecondsSince(parseStart);
 
+  // Materials first (quick: no pixels): they say in which colour spaces each image is sampled, which the
+  // decoder needs for the mip chains it makes. Counted in processMs as before.
+  const Clock::time_point materialsStart = Clock::now();
+  if (auto status = loadMaterials(model, scene, warnings); !status.ok()) return withFile(status.error());
+  const double materialsMs = millisecondsSince(materialsStart);
+
   // Images decode on worker threads while the rest is converted here.
   const unsigned threads = options.decodeThreads != 0 ? options.decodeThreads
                                                       : std::max(1u, std::thread::hardware_concurrency());
@@ -179,16 +186,21 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
         options.textureCacheDirectory.empty() ? TextureCache::defaultDirectory() : options.textureCacheDirectory;
     if (!directory.empty()) textureCache.emplace(std::move(directory));
   }
-  ImageDecoder decoder(collectImages(model, prepass, baseDirectory, absolute.lexically_normal()), threads,
-                       textureCache ? &*textureCache : nullptr);
+  std::vector<EncodedImage> encodedImages =
+      collectImages(model, prepass, baseDirectory, absolute.lexically_normal());
+  const std::vector<ColorSpaces> colorSpaces =
+      imageColorSpaces(scene.materials, scene.textures, encodedImages.size());
+  for (std::size_t index = 0; index < encodedImages.size(); ++index) {
+    encodedImages[index].colorSpaces = colorSpaces[index];
+  }
+  ImageDecoder decoder(std::move(encodedImages), threads, textureCache ? &*textureCache : nullptr);
 
   const Clock::time_point processStart = Clock::now();
-  if (auto status = loadMaterials(model, scene, warnings); !status.ok()) return withFile(status.error());
   if (auto status = loadMeshes(model, prepass, scene, warnings); !status.ok()) return withFile(status.error());
   if (auto status = loadNodes(model, options.sceneIndex, scene, warnings); !status.ok()) {
     return withFile(status.error());
   }
-  scene.timings.processMs = millisecondsSince(processStart);
+  scene.timings.processMs = materialsMs + millisecondsSince(processStart);
   scene.timings.decodeMs = decoder.finish(scene.images, warnings);
   const TextureCacheStatistics& cacheStatistics = decoder.cacheStatistics();
   if (textureCache && cacheStatistics.written > 0) textureCache->trim(kTextureCacheDefaultLimitBytes);

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <cerrno>
@@ -22,19 +23,24 @@
 
 #include <fmt/format.h>
 
+#include "scene/mip_chain.h"
+
 namespace salamander::scene {
 namespace {
 
 // Entry layout, little-endian as the machine that wrote it (a cache is never shared across machines):
 //   magic[8] version:u32 identityLength:u32 sourceSize:u64 sourceStamp:u64 width:u32 height:u32
-//   pixelChecksum:u64 headerChecksum:u64 | identity bytes | width*height*4 pixel bytes
-// headerChecksum covers everything before it plus the identity. magic and version stay at these offsets in
-// every future version, so an entry of another version is recognised as such (stale, not corrupt).
+//   colorSpaces:u32 reserved:u32 (0) pixelChecksum:u64 headerChecksum:u64 | identity bytes |
+//   level 0 (width*height*4 bytes) | levels 1.. of the sRGB chain if bit 0 of colorSpaces is set |
+//   levels 1.. of the linear chain if bit 1 is set (mip_chain.h gives the sizes)
+// pixelChecksum covers every byte after the identity, headerChecksum everything before it plus the
+// identity. magic and version stay at these offsets in every future version, so an entry of another version
+// is recognised as such (stale, not corrupt).
 constexpr char kMagic[8] = {'S', 'A', 'L', 'T', 'E', 'X', 'C', '\x1a'};
-constexpr std::size_t kHeaderBytes = 56;
-constexpr std::size_t kHeaderChecksumOffset = 48;
+constexpr std::size_t kHeaderBytes = 64;
+constexpr std::size_t kHeaderChecksumOffset = 56;
 constexpr std::uint32_t kMaximumIdentityBytes = 1u << 16;
-// An entry larger than this (a 16k x 16k image) is not something this program wrote.
+// A level 0 larger than this (a 16k x 16k image) is not something this program wrote.
 constexpr std::uint64_t kMaximumPixelBytes = 1ull << 30;
 constexpr std::size_t kReadChunkBytes = 256u << 10;
 constexpr const char* kEntryExtension = ".tex";
@@ -47,6 +53,8 @@ struct Header {
   std::uint64_t sourceStamp = 0;
   std::uint32_t width = 0;
   std::uint32_t height = 0;
+  std::uint32_t colorSpaces = 0;
+  std::uint32_t reserved = 0;
   std::uint64_t pixelChecksum = 0;
   std::uint64_t headerChecksum = 0;
 };
@@ -71,7 +79,9 @@ void encodeHeader(const Header& header, std::uint8_t* bytes) {
   put(bytes, 24, header.sourceStamp);
   put(bytes, 32, header.width);
   put(bytes, 36, header.height);
-  put(bytes, 40, header.pixelChecksum);
+  put(bytes, 40, header.colorSpaces);
+  put(bytes, 44, header.reserved);
+  put(bytes, 48, header.pixelChecksum);
   put(bytes, kHeaderChecksumOffset, header.headerChecksum);
 }
 
@@ -82,7 +92,9 @@ Header decodeHeader(const std::uint8_t* bytes) {
           .sourceStamp = get<std::uint64_t>(bytes, 24),
           .width = get<std::uint32_t>(bytes, 32),
           .height = get<std::uint32_t>(bytes, 36),
-          .pixelChecksum = get<std::uint64_t>(bytes, 40),
+          .colorSpaces = get<std::uint32_t>(bytes, 40),
+          .reserved = get<std::uint32_t>(bytes, 44),
+          .pixelChecksum = get<std::uint64_t>(bytes, 48),
           .headerChecksum = get<std::uint64_t>(bytes, kHeaderChecksumOffset)};
 }
 
@@ -297,28 +309,48 @@ TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, 
   if (identity != key.identity || header.sourceSize != key.sourceSize || header.sourceStamp != key.sourceStamp) {
     return TextureCacheLookup::Stale;
   }
-  const std::uint64_t pixelBytes = std::uint64_t{header.width} * header.height * 4;
-  if (header.width == 0 || header.height == 0 || pixelBytes > kMaximumPixelBytes) {
+  if ((header.colorSpaces & ~std::uint32_t{kAllColorSpaces}) != 0 || header.reserved != 0) {
+    return corrupt(fmt::format("unknown colour spaces {:#x} or reserved field {:#x}", header.colorSpaces,
+                               header.reserved));
+  }
+  // A sound entry without a chain now wanted (the image is sampled in another colour space than before).
+  if ((key.colorSpaces & ~header.colorSpaces) != 0) return TextureCacheLookup::Stale;
+  const std::uint64_t levelZeroBytes = std::uint64_t{header.width} * header.height * 4;
+  if (header.width == 0 || header.height == 0 || levelZeroBytes > kMaximumPixelBytes) {
     return corrupt(fmt::format("implausible size {}x{}", header.width, header.height));
   }
-  const std::uint64_t expectedBytes = kHeaderBytes + header.identityLength + pixelBytes;
+  const std::uint64_t chainBytes = mipChainBytes(header.width, header.height);
+  std::uint64_t expectedBytes = kHeaderBytes + header.identityLength + levelZeroBytes;
+  for (std::size_t space = 0; space < kColorSpaceCount; ++space) {
+    if ((header.colorSpaces >> space) & 1u) expectedBytes += chainBytes;
+  }
   if (fileBytes != expectedBytes) {
-    return corrupt(fmt::format("{} bytes where a {}x{} entry has {}", fileBytes, header.width, header.height,
-                               expectedBytes));
+    return corrupt(fmt::format("{} bytes where a {}x{} entry with colour spaces {:#x} has {}", fileBytes, header.width,
+                               header.height, header.colorSpaces, expectedBytes));
   }
   // Read through a small buffer that stays in the CPU cache, checksumming each chunk there and appending
   // it to capacity reserved up front: the pixels are written once, never zero-filled first.
-  std::vector<std::uint8_t> pixels;
-  pixels.reserve(static_cast<std::size_t>(pixelBytes));
-  prepareForFilling(pixels.data(), pixels.capacity());
-  std::vector<std::uint8_t> chunk(std::min<std::size_t>(kReadChunkBytes, static_cast<std::size_t>(pixelBytes)));
+  std::vector<std::uint8_t> chunk(std::min<std::size_t>(kReadChunkBytes, static_cast<std::size_t>(levelZeroBytes)));
   StreamingChecksum checksum;
-  for (std::uint64_t remaining = pixelBytes; remaining > 0;) {
-    const std::size_t size = static_cast<std::size_t>(std::min<std::uint64_t>(remaining, chunk.size()));
-    if (!readExactly(file.get(), chunk.data(), size)) return corrupt("truncated while reading");
-    checksum.update(chunk.data(), size);
-    pixels.insert(pixels.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(size));
-    remaining -= size;
+  auto readLevels = [&](std::vector<std::uint8_t>& pixels, std::uint64_t bytes) {
+    pixels.reserve(static_cast<std::size_t>(bytes));
+    prepareForFilling(pixels.data(), pixels.capacity());
+    for (std::uint64_t remaining = bytes; remaining > 0;) {
+      const std::size_t size = static_cast<std::size_t>(std::min<std::uint64_t>(remaining, chunk.size()));
+      if (!readExactly(file.get(), chunk.data(), size)) return false;
+      checksum.update(chunk.data(), size);
+      pixels.insert(pixels.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(size));
+      remaining -= size;
+    }
+    return true;
+  };
+  std::vector<std::uint8_t> levelZero;
+  std::array<std::vector<std::uint8_t>, kColorSpaceCount> chains;
+  if (!readLevels(levelZero, levelZeroBytes)) return corrupt("truncated while reading");
+  for (std::size_t space = 0; space < kColorSpaceCount; ++space) {
+    if (((header.colorSpaces >> space) & 1u) != 0 && !readLevels(chains[space], chainBytes)) {
+      return corrupt("truncated while reading");
+    }
   }
   if (checksum.finish() != header.pixelChecksum) return corrupt("pixel checksum mismatch");
 
@@ -326,7 +358,8 @@ TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, 
   (void)::futimens(file.get(), nullptr);
   image.width = header.width;
   image.height = header.height;
-  image.rgba8 = std::move(pixels);
+  image.rgba8 = std::move(levelZero);
+  image.mipChains = std::move(chains);
   image.isFallback = false;
   return TextureCacheLookup::Hit;
 }
@@ -336,11 +369,23 @@ bool TextureCache::write(const TextureCacheKey& key, const Image& image, std::st
     if (problem != nullptr) *problem = std::move(why);
     return false;
   };
-  const std::uint64_t pixelBytes = std::uint64_t{image.width} * image.height * 4;
-  if (image.width == 0 || image.height == 0 || image.rgba8.size() != pixelBytes || pixelBytes > kMaximumPixelBytes ||
-      key.identity.size() > kMaximumIdentityBytes) {
+  const std::uint64_t levelZeroBytes = std::uint64_t{image.width} * image.height * 4;
+  if (image.width == 0 || image.height == 0 || image.rgba8.size() != levelZeroBytes ||
+      levelZeroBytes > kMaximumPixelBytes || key.identity.size() > kMaximumIdentityBytes ||
+      (key.colorSpaces & ~kAllColorSpaces) != 0) {
     return fail("not a cacheable image");
   }
+  // The payload in entry order: level 0, then the chains of key.colorSpaces.
+  std::vector<std::span<const std::uint8_t>> payload{image.rgba8};
+  for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
+    if ((key.colorSpaces & colorSpaceBit(space)) == 0) continue;
+    if (image.mipChain(space).size() != mipChainBytes(image.width, image.height)) {
+      return fail("a mip chain the key asks for is missing");
+    }
+    payload.emplace_back(image.mipChain(space));
+  }
+  StreamingChecksum pixelChecksum;
+  for (const std::span<const std::uint8_t> part : payload) pixelChecksum.update(part.data(), part.size());
   std::error_code code;
   std::filesystem::create_directories(directory_, code);
   if (code) return fail(fmt::format("cannot create {} ({})", directory_.string(), code.message()));
@@ -351,7 +396,8 @@ bool TextureCache::write(const TextureCacheKey& key, const Image& image, std::st
                 .sourceStamp = key.sourceStamp,
                 .width = image.width,
                 .height = image.height,
-                .pixelChecksum = textureCacheChecksum(image.rgba8)};
+                .colorSpaces = key.colorSpaces,
+                .pixelChecksum = pixelChecksum.finish()};
   std::vector<std::uint8_t> head(kHeaderBytes);
   encodeHeader(header, head.data());
   header.headerChecksum = headerChecksumOf(head.data(), key.identity);
@@ -365,8 +411,10 @@ bool TextureCache::write(const TextureCacheKey& key, const Image& image, std::st
       fmt::format("{}{}{}-{}", path.string(), kTemporaryMarker, ::getpid(), counter.fetch_add(1));
   FileDescriptor file(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
   if (file.get() < 0) return fail(fmt::format("cannot create {} ({})", temporary.string(), systemMessage(errno)));
-  const bool written = writeExactly(file.get(), head.data(), head.size()) &&
-                       writeExactly(file.get(), image.rgba8.data(), image.rgba8.size());
+  bool written = writeExactly(file.get(), head.data(), head.size());
+  for (const std::span<const std::uint8_t> part : payload) {
+    written = written && writeExactly(file.get(), part.data(), part.size());
+  }
   const int writeError = errno;
   if (!file.close() || !written) {
     ::unlink(temporary.c_str());

@@ -1,8 +1,10 @@
-// Texture cache: decoded RGBA8 images stored on disk so that loading the same scene again skips image
-// decoding (the dominant cost of loading a large scene: Sponza's 68 full-size JPG/PNG textures).
+// Texture cache: decoded RGBA8 images with their mip chains stored on disk so that loading the same scene
+// again skips image decoding and mip generation (the dominant costs of loading a large scene: Sponza's 69
+// full-size JPG/PNG textures).
 //
-// What is cached: mip 0 only, exactly as the decoder produced it. Mip chains are generated on the GPU by
-// blits at upload (src/gpu/upload.cpp), so there is nothing CPU-side to cache beyond mip 0.
+// What is cached: mip 0 exactly as the decoder produced it, and levels 1.. for each colour space the key
+// asks for (TextureCacheKey::colorSpaces; the sRGB and the linear chain of one image differ, see
+// scene/mip_chain.h). The uploader copies every level as it is, so a hit leaves no per-texel work at all.
 //
 // Where: one file per image in <cache directory>/textures/, the directory being $SALAMANDER_CACHE_DIR when
 // set, else $XDG_CACHE_HOME/salamander, else ~/.cache/salamander. An entry's file name is a hash of the
@@ -10,8 +12,10 @@
 // .bin or data URI), so a changed source overwrites its old entry instead of leaving an orphan.
 //
 // Validity: the header repeats the identity and records the format version, the source's size and stamp
-// (a file's modification time; for embedded images a hash of the encoded bytes) and checksums of header and
-// pixels. An entry whose key differs is stale (the source changed): it is re-decoded and rewritten. An
+// (a file's modification time; for embedded images a hash of the encoded bytes), the colour spaces of the
+// chains it holds and checksums of header and pixels (one over every level of every chain). An entry whose
+// key differs is stale (the source changed), as is one without a chain the key asks for (the image is now
+// also sampled in another colour space): it is re-decoded and rewritten with the key's chains. An
 // entry that is short, truncated, of another format or whose checksum fails is corrupt: it is ignored with
 // one warning and rewritten. Reading a cache entry never crashes and never fails a load.
 //
@@ -31,7 +35,8 @@ namespace salamander::scene {
 
 // Bumped whenever the entry layout or the decoded content of a given source can change (decoder
 // settings, channel order): entries of another version are ignored and rewritten.
-inline constexpr std::uint32_t kTextureCacheFormatVersion = 1;
+// 2: mip chains per colour space after level 0 (1 held level 0 only).
+inline constexpr std::uint32_t kTextureCacheFormatVersion = 2;
 
 // Past this total size, loadGltf deletes the least recently used entries (see TextureCache::trim).
 inline constexpr std::uint64_t kTextureCacheDefaultLimitBytes = 4ull << 30;
@@ -49,6 +54,9 @@ struct TextureCacheKey {
   // "racy timestamp" reasoning git applies to its index). Reading is always safe: an entry was written
   // after its source settled, so any later change to the source gives it a newer time.
   bool settled = true;
+  // The mip chains wanted (Image::mipChains): read() takes an entry only if it holds each of them, write()
+  // stores exactly these (the image must have them).
+  ColorSpaces colorSpaces = 0;
 };
 
 // The key of an image file; nothing when the file cannot be examined (the decoder then reports why).
@@ -77,12 +85,14 @@ class TextureCache {
   [[nodiscard]] const std::filesystem::path& directory() const { return directory_; }
   [[nodiscard]] std::filesystem::path entryPath(const std::string& identity) const;
 
-  // Looks `key` up. On Hit, `image` gets width, height and pixels (its name is left alone). On Corrupt,
-  // `problem` (if given) says what was wrong. Safe on any file content.
+  // Looks `key` up. On Hit, `image` gets width, height, pixels and the entry's mip chains (those of
+  // key.colorSpaces, and any other the entry holds; its name is left alone). On Corrupt, `problem` (if
+  // given) says what was wrong. Safe on any file content.
   TextureCacheLookup read(const TextureCacheKey& key, Image& image, std::string* problem = nullptr) const;
 
-  // Stores `image` (RGBA8, non-empty) under `key`, replacing any entry. Returns false with `problem` set
-  // when the directory or file cannot be written; the cache is an optimisation, so callers go on.
+  // Stores `image` (RGBA8, non-empty, with the mip chains of key.colorSpaces) under `key`, replacing any
+  // entry. Returns false with `problem` set when the directory or file cannot be written; the cache is an
+  // optimisation, so callers go on.
   // Callers skip keys that have not settled (TextureCacheKey::settled); write() itself does not check.
   bool write(const TextureCacheKey& key, const Image& image, std::string* problem = nullptr) const;
 

@@ -3,8 +3,10 @@
 #include <chrono>
 #include <map>
 
+#include "core/check.h"
 #include "core/log.h"
 #include "gpu/upload.h"
+#include "scene/mip_chain.h"
 #include "shared/bindings.h"
 
 namespace salamander::upload {
@@ -89,29 +91,33 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.indices, 0, bytesOf(cpu.indices)));
   }
 
-  // --- textures: one GPU image per (image, colour space) actually used by a material slot.
+  // --- textures: one GPU image per (image, colour space) actually used by a material slot, every mip
+  // copied from the CPU (mips 1.. from scene::Image::mipChains; nothing is generated on the device).
   const std::uint8_t white[4] = {255, 255, 255, 255};
   const std::uint8_t flatNormal[4] = {128, 128, 255, 255};
-  auto createTexture = [&](std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> pixels, bool srgb,
+  auto createTexture = [&](std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> levelZero,
+                           std::span<const std::uint8_t> laterLevels, bool srgb,
                            const std::string& name) -> Result<std::uint32_t> {
     const VkExtent2D extent{width, height};
+    SALAMANDER_CHECK(gpu::mipCountFor(extent) == scene::mipLevelCount(width, height) &&
+                         laterLevels.size() == scene::mipChainBytes(width, height),
+                     "a texture's mip chain does not match its size");
     auto image = gpu::Image::create(context, {.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
                                               .extent = extent,
                                               .mipLevels = gpu::mipCountFor(extent),
-                                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                                       VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                               .category = gpu::MemoryCategory::Textures,
                                               .name = name});
     if (!image) return image.error();
-    SALAMANDER_TRY(uploader.uploadImage(*image, pixels, true));
+    SALAMANDER_TRY(uploader.uploadImage(*image, levelZero, laterLevels));
     gpuScene.textures.push_back(std::move(image).value());
     return static_cast<std::uint32_t>(gpuScene.textures.size() - 1);
   };
-  auto whiteSrgb = createTexture(1, 1, white, true, "default white (sRGB)");
+  auto whiteSrgb = createTexture(1, 1, white, {}, true, "default white (sRGB)");
   if (!whiteSrgb) return whiteSrgb.error();
-  auto whiteLinear = createTexture(1, 1, white, false, "default white");
+  auto whiteLinear = createTexture(1, 1, white, {}, false, "default white");
   if (!whiteLinear) return whiteLinear.error();
-  auto normalDefault = createTexture(1, 1, flatNormal, false, "default flat normal");
+  auto normalDefault = createTexture(1, 1, flatNormal, {}, false, "default flat normal");
   if (!normalDefault) return normalDefault.error();
 
   std::map<std::pair<int, bool>, std::uint32_t> imageTextures;
@@ -124,7 +130,16 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
       return std::pair<std::uint32_t, int>{found->second, texture.sampler};
     }
     const scene::Image& image = cpu.images.at(static_cast<std::size_t>(texture.image));
-    auto created = createTexture(image.width, image.height, image.rgba8, srgb, image.name);
+    // The glTF loader has made the chain of each colour space its materials sample an image in. An image
+    // made elsewhere (tests, other producers) gets it made here, on the CPU, with the same filter.
+    const scene::ColorSpace colorSpace = srgb ? scene::ColorSpace::Srgb : scene::ColorSpace::Linear;
+    std::span<const std::uint8_t> chain = image.mipChain(colorSpace);
+    std::vector<std::uint8_t> chainMadeHere;
+    if (chain.size() != scene::mipChainBytes(image.width, image.height)) {
+      chainMadeHere = scene::generateMipChain(image.width, image.height, image.rgba8, colorSpace);
+      chain = chainMadeHere;
+    }
+    auto created = createTexture(image.width, image.height, image.rgba8, chain, srgb, image.name);
     if (!created) return created.error();
     imageTextures[key] = *created;
     return std::pair<std::uint32_t, int>{*created, texture.sampler};
@@ -173,25 +188,19 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
        {shared::kEmissiveTextureBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fragment}},
       static_cast<std::uint32_t>(materials.size()), "material textures");
   for (const scene::Material& material : materials) {
-    struct SlotSource {
-      const scene::TextureSlot* slot;
-      bool srgb;
-      std::uint32_t fallback;
-      std::uint32_t binding;
-    };
-    const SlotSource sources[5] = {
-        {&material.baseColor, true, *whiteSrgb, shared::kBaseColorTextureBinding},
-        {&material.metallicRoughness, false, *whiteLinear, shared::kMetallicRoughnessTextureBinding},
-        {&material.normal, false, *normalDefault, shared::kNormalTextureBinding},
-        {&material.occlusion, false, *whiteLinear, shared::kOcclusionTextureBinding},
-        {&material.emissive, true, *whiteSrgb, shared::kEmissiveTextureBinding},
-    };
+    // The slots in scene::materialTextureSlots' order, which also gives each one's colour space.
+    const std::uint32_t bindings[5] = {shared::kBaseColorTextureBinding, shared::kMetallicRoughnessTextureBinding,
+                                       shared::kNormalTextureBinding, shared::kOcclusionTextureBinding,
+                                       shared::kEmissiveTextureBinding};
+    const std::uint32_t fallbacks[5] = {*whiteSrgb, *whiteLinear, *normalDefault, *whiteLinear, *whiteSrgb};
+    const auto slots = scene::materialTextureSlots(material);
     std::vector<gpu::DescriptorWrite> writes;
-    for (const SlotSource& source : sources) {
-      auto texture = textureFor(*source.slot, source.srgb, source.fallback);
+    for (std::size_t index = 0; index < slots.size(); ++index) {
+      const bool srgb = slots[index].colorSpace == scene::ColorSpace::Srgb;
+      auto texture = textureFor(*slots[index].slot, srgb, fallbacks[index]);
       if (!texture) return texture.error();
       const std::size_t sampler = texture->second < 0 ? 0 : static_cast<std::size_t>(texture->second) + 1;
-      writes.push_back(gpu::imageWrite(source.binding, gpuScene.textures[texture->first].view(),
+      writes.push_back(gpu::imageWrite(bindings[index], gpuScene.textures[texture->first].view(),
                                        gpuScene.samplers.at(sampler).get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     }
     gpuScene.materialSets.push_back(gpuScene.materialTable.allocate(writes, "material " + material.name));

@@ -30,7 +30,7 @@ struct GpuDraw {
 };
 
 struct UploadTimings {
-  double uploadMs = 0.0;  // buffers + textures + mip generation, waited
+  double uploadMs = 0.0;  // buffers + textures (every mip copied from the CPU), waited
 };
 
 struct GpuSceneStatistics {

@@ -572,8 +572,11 @@ scene::CpuScene withFlippedGreen(const scene::CpuScene& scene) {
   for (const scene::Material& material : scene.materials) {
     if (material.normal.texture < 0) continue;
     const int image = scene.textures.at(static_cast<std::size_t>(material.normal.texture)).image;
-    std::vector<std::uint8_t>& pixels = copy.images.at(static_cast<std::size_t>(image)).rgba8;
-    for (std::size_t green = 1; green < pixels.size(); green += 4) pixels[green] = 255 - pixels[green];
+    scene::Image& normalMap = copy.images.at(static_cast<std::size_t>(image));
+    for (std::size_t green = 1; green < normalMap.rgba8.size(); green += 4) {
+      normalMap.rgba8[green] = 255 - normalMap.rgba8[green];
+    }
+    normalMap.mipChains = {};  // made from the unflipped pixels; the uploader makes them again from these
   }
   return copy;
 }

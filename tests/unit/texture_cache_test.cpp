@@ -1,5 +1,6 @@
-// The texture cache (src/scene/texture_cache.h): entries round-trip bit-exactly, a changed source
-// invalidates its entry, damaged entries of every kind are ignored (never a crash) and rewritten, the
+// The texture cache (src/scene/texture_cache.h): entries round-trip bit-exactly with their mip chains, a
+// changed source or a newly wanted colour space invalidates its entry, damaged entries of every kind (a
+// damaged mip level too) are ignored (never a crash) and rewritten, the
 // cache directory follows SALAMANDER_CACHE_DIR / XDG_CACHE_HOME / HOME, and loadGltf uses it (and not
 // when disabled). Also here: tangents generated for a normal texture on TEXCOORD_1 follow that UV set
 // (a loader fix made together with the cache; gltf_geometry.cpp, mesh_processing.cpp).
@@ -20,6 +21,7 @@
 #include "output/image_file.h"
 #include "scene/gltf_loader.h"
 #include "scene/mesh_processing.h"
+#include "scene/mip_chain.h"
 
 namespace salamander::scene {
 namespace {
@@ -130,14 +132,14 @@ TEST(TextureCache, DamagedEntriesAreCorruptNeverACrash) {
   ASSERT_TRUE(cache.write(key, original));
   const fs::path entry = cache.entryPath(key.identity);
   const Bytes good = readBytes(entry);
-  ASSERT_EQ(good.size(), 56 + key.identity.size() + original.rgba8.size());
+  ASSERT_EQ(good.size(), 64 + key.identity.size() + original.rgba8.size());
 
   struct Damage {
     const char* what;
     Bytes bytes;
   };
   std::vector<Damage> damages;
-  for (const std::size_t length : {std::size_t{0}, std::size_t{7}, std::size_t{55}, std::size_t{60},
+  for (const std::size_t length : {std::size_t{0}, std::size_t{7}, std::size_t{63}, std::size_t{68},
                                    good.size() / 2, good.size() - 1}) {
     damages.push_back({"truncated", Bytes(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(length))});
   }
@@ -151,7 +153,7 @@ TEST(TextureCache, DamagedEntriesAreCorruptNeverACrash) {
   headerFlip[33] ^= 0x01;  // the width
   damages.push_back({"header bit flip", headerFlip});
   Bytes identityFlip = good;
-  identityFlip[60] ^= 0x01;
+  identityFlip[68] ^= 0x01;
   damages.push_back({"identity bit flip", identityFlip});
   Bytes pixelFlip = good;
   pixelFlip[good.size() - 5] ^= 0x10;
@@ -159,6 +161,9 @@ TEST(TextureCache, DamagedEntriesAreCorruptNeverACrash) {
   Bytes hugeIdentity = good;
   hugeIdentity[14] = 0xFF;  // identityLength > 16 MiB
   damages.push_back({"huge identity length", hugeIdentity});
+  Bytes unknownColorSpace = good;
+  unknownColorSpace[40] |= 0x04;  // caught by the header checksum first; either way not a hit
+  damages.push_back({"unknown colour space bit", unknownColorSpace});
 
   for (const Damage& damage : damages) {
     SCOPED_TRACE(damage.what);
@@ -186,6 +191,79 @@ TEST(TextureCache, ChecksumSeesEveryByteAndTheLength) {
   }
   EXPECT_NE(textureCacheChecksum(Bytes(999, 0)), base);
   EXPECT_NE(textureCacheChecksum(Bytes(1001, 0)), base);
+}
+
+// An image with both mip chains made, as the decoder makes them.
+Image withChains(Image image) {
+  generateMipChains(image, kAllColorSpaces);
+  return image;
+}
+
+TEST(TextureCache, MipChainsRoundTripAndAMissingOneIsStale) {
+  const TextureCache cache(scratchDirectory() / "cache");
+  const Image original = withChains(patternImage(37, 19, 4));
+  ASSERT_FALSE(original.mipChain(ColorSpace::Srgb).empty());
+  ASSERT_NE(original.mipChain(ColorSpace::Srgb), original.mipChain(ColorSpace::Linear));
+  TextureCacheKey both = keyFor("/a/both.png");
+  both.colorSpaces = kAllColorSpaces;
+  std::string problem;
+  ASSERT_TRUE(cache.write(both, original, &problem)) << problem;
+  EXPECT_EQ(fs::file_size(cache.entryPath(both.identity)),
+            64 + both.identity.size() + original.rgba8.size() + 2 * mipChainBytes(37, 19));
+  // Asking for one chain of an entry that holds both is a hit, with both chains bit-exact.
+  TextureCacheKey srgbOnly = both;
+  srgbOnly.colorSpaces = colorSpaceBit(ColorSpace::Srgb);
+  Image loaded;
+  ASSERT_EQ(cache.read(srgbOnly, loaded, &problem), TextureCacheLookup::Hit) << problem;
+  EXPECT_EQ(loaded.rgba8, original.rgba8);
+  EXPECT_EQ(loaded.mipChains, original.mipChains);
+
+  // An entry written for sRGB only is stale for a key that also wants the linear chain.
+  ASSERT_TRUE(cache.write(srgbOnly, original));
+  Image partial;
+  ASSERT_EQ(cache.read(srgbOnly, partial), TextureCacheLookup::Hit);
+  EXPECT_EQ(partial.mipChain(ColorSpace::Srgb), original.mipChain(ColorSpace::Srgb));
+  EXPECT_TRUE(partial.mipChain(ColorSpace::Linear).empty());
+  Image stale;
+  EXPECT_EQ(cache.read(both, stale), TextureCacheLookup::Stale);
+  EXPECT_TRUE(stale.rgba8.empty());
+  // write() refuses a key whose chains the image does not have.
+  Image levelZeroOnly = patternImage(8, 8, 1);
+  EXPECT_FALSE(cache.write(both, levelZeroOnly, &problem));
+  // A 1x1 image has empty chains, which are its whole chains.
+  TextureCacheKey tiny = keyFor("/a/tiny.png");
+  tiny.colorSpaces = kAllColorSpaces;
+  ASSERT_TRUE(cache.write(tiny, withChains(patternImage(1, 1, 2)), &problem)) << problem;
+  EXPECT_EQ(cache.read(tiny, loaded), TextureCacheLookup::Hit);
+}
+
+TEST(TextureCache, ADamagedMipLevelIsCorrupt) {
+  const TextureCache cache(scratchDirectory() / "cache");
+  TextureCacheKey key = keyFor("/scene/mipped.png");
+  key.colorSpaces = kAllColorSpaces;
+  const Image original = withChains(patternImage(16, 8, 3));
+  ASSERT_TRUE(cache.write(key, original));
+  const fs::path entry = cache.entryPath(key.identity);
+  const Bytes good = readBytes(entry);
+  const std::size_t levelZeroEnd = 64 + key.identity.size() + original.rgba8.size();
+  const std::size_t chainBytes = mipChainBytes(16, 8);
+  ASSERT_EQ(good.size(), levelZeroEnd + 2 * chainBytes);
+  // A bit in level 1 of the sRGB chain, in the last (1x1) level of the linear chain, and a chain cut short.
+  for (const std::size_t position : {levelZeroEnd, levelZeroEnd + chainBytes + chainBytes - 2}) {
+    SCOPED_TRACE(position);
+    Bytes damaged = good;
+    damaged[position] ^= 0x08;
+    writeBytes(entry, damaged);
+    Image loaded;
+    std::string problem;
+    EXPECT_EQ(cache.read(key, loaded, &problem), TextureCacheLookup::Corrupt);
+    EXPECT_EQ(problem, "pixel checksum mismatch");
+    EXPECT_TRUE(loaded.rgba8.empty());
+    EXPECT_TRUE(loaded.mipChain(ColorSpace::Srgb).empty());
+  }
+  writeBytes(entry, Bytes(good.begin(), good.end() - 4));
+  Image loaded;
+  EXPECT_EQ(cache.read(key, loaded), TextureCacheLookup::Corrupt);
 }
 
 TEST(TextureCache, TrimRemovesTheLeastRecentlyUsedEntries) {
@@ -350,6 +428,10 @@ TEST(TextureCacheLoad, SecondLoadHitsInvalidatesOnChangeAndRepairsDamage) {
   ASSERT_TRUE(cold.ok()) << cold.error().message;
   ASSERT_EQ(cold->images.size(), 1u);
   EXPECT_EQ(cold->images[0].rgba8, first.rgba8);
+  // Sampled as base colour only: the sRGB chain is made at decode time, the linear one is not.
+  const Bytes srgbChain = generateMipChain(24, 16, first.rgba8, ColorSpace::Srgb);
+  EXPECT_EQ(cold->images[0].mipChain(ColorSpace::Srgb), srgbChain);
+  EXPECT_TRUE(cold->images[0].mipChain(ColorSpace::Linear).empty());
   ASSERT_EQ(entryCount(cacheDirectory), 1u);
   const TextureCache cache(cacheDirectory);
   const fs::path entry = cache.entryPath(textureCacheKeyForFile(directory / "texture.png")->identity);
@@ -361,6 +443,7 @@ TEST(TextureCacheLoad, SecondLoadHitsInvalidatesOnChangeAndRepairsDamage) {
   auto warm = loadGltf(scene, options);
   ASSERT_TRUE(warm.ok()) << warm.error().message;
   EXPECT_EQ(warm->images[0].rgba8, first.rgba8);
+  EXPECT_EQ(warm->images[0].mipChains, cold->images[0].mipChains);
   EXPECT_EQ(warm->images[0].name, cold->images[0].name);
   EXPECT_GT(fs::last_write_time(entry), agedTime) << "the second load did not use the cache entry";
   EXPECT_TRUE(warm->warnings.empty());
@@ -390,6 +473,16 @@ TEST(TextureCacheLoad, SecondLoadHitsInvalidatesOnChangeAndRepairsDamage) {
   ASSERT_TRUE(garbage.ok()) << garbage.error().message;
   EXPECT_EQ(garbage->images[0].rgba8, second.rgba8);
   EXPECT_EQ(readBytes(entry), good);
+
+  // The same image now also a normal map: the entry lacks the linear chain, so it is rewritten with both.
+  auto both = loadGltf(writeScene(directory, quadDocument("texture.png", true), "both.gltf"), options);
+  ASSERT_TRUE(both.ok()) << both.error().message;
+  EXPECT_EQ(both->images[0].mipChain(ColorSpace::Srgb), generateMipChain(24, 16, second.rgba8, ColorSpace::Srgb));
+  EXPECT_EQ(both->images[0].mipChain(ColorSpace::Linear), generateMipChain(24, 16, second.rgba8, ColorSpace::Linear));
+  EXPECT_EQ(fs::file_size(entry), good.size() + mipChainBytes(24, 16));
+  auto bothAgain = loadGltf(directory / "both.gltf", options);
+  ASSERT_TRUE(bothAgain.ok()) << bothAgain.error().message;
+  EXPECT_EQ(bothAgain->images[0].mipChains, both->images[0].mipChains);
 }
 
 TEST(TextureCacheLoad, DisabledFreshAndBrokenSourcesStoreNothing) {
