@@ -42,4 +42,11 @@ vec3 reconstructWorldPosition(vec2 uv, float depth, mat4 inverseViewProjection) 
   return world.xyz / world.w;
 }
 
+// Linear [0, 1] to sRGB-encoded, as the hardware encodes for an sRGB attachment: for the compute passes
+// that write an sRGB image through its UNORM view (the material resolve's albedo, the compute tone map).
+vec3 srgbEncode(vec3 linear) {
+  linear = clamp(linear, 0.0, 1.0);
+  return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, greaterThan(linear, vec3(0.0031308)));
+}
+
 #endif

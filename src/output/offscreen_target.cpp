@@ -15,11 +15,16 @@ Result<OffscreenTarget> OffscreenTarget::create(gpu::GpuContext& context, VkExte
                        format == VK_FORMAT_R32G32B32A32_SFLOAT,
                    "unsupported offscreen format");
   OffscreenTarget target;
-  auto image = gpu::Image::create(context, {.format = format,
-                                            .extent = extent,
-                                            .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                            .category = gpu::MemoryCategory::RenderTargets,
-                                            .name = "offscreen output"});
+  // 8-bit outputs are storage images too (the compute tone map, passes/tonemap), sRGB through a UNORM view.
+  const bool eightBit = format != VK_FORMAT_R32G32B32A32_SFLOAT;
+  auto image = gpu::Image::create(
+      context, {.format = format,
+                .extent = extent,
+                .usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                         (eightBit ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
+                .category = gpu::MemoryCategory::RenderTargets,
+                .name = "offscreen output",
+                .storageViewFormat = format == VK_FORMAT_R8G8B8A8_SRGB ? VK_FORMAT_R8G8B8A8_UNORM : VK_FORMAT_UNDEFINED});
   if (!image) return image.error();
   target.image_ = std::move(image).value();
   auto buffer = gpu::Buffer::create(context, {.size = VkDeviceSize{extent.width} * extent.height * bytesPerPixel(format),
@@ -37,7 +42,12 @@ passes::TargetImage OffscreenTarget::import(frame::RenderGraph& graph) {
   initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;
   handle_ = graph.importImage({.name = image_.name(), .image = image_.handle(), .range = image_.fullRange(),
                                .initial = initial});
-  return {.handle = handle_, .image = image_.handle(), .view = image_.view(), .format = image_.format()};
+  const bool storage = image_.format() != VK_FORMAT_R32G32B32A32_SFLOAT;
+  return {.handle = handle_,
+          .image = image_.handle(),
+          .view = image_.view(),
+          .storageView = storage ? image_.storageView() : VK_NULL_HANDLE,
+          .format = image_.format()};
 }
 
 void OffscreenTarget::addReadback(frame::RenderGraph& graph, bool enabled) {

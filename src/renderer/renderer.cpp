@@ -122,7 +122,7 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto forward = passes::ForwardBlendPass::create(context_, layouts);
   if (!forward) return forward.error();
   forwardPass_ = std::move(forward).value();
-  auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat);
+  auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat, options.framesInFlight);
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
   if (!context_.capabilities().visibilityBuffer) {
@@ -281,6 +281,7 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   updateUniforms(camera, settings, slot);
   collectDraws(camera);
   passFrame_.scene = &scene_;
+  passFrame_.slot = slot;
   passFrame_.frameSet = slots_[slot].set;
   passFrame_.environmentSet = environmentSet_;
   passFrame_.uniforms = &uniforms_;
@@ -308,7 +309,8 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
                                                                  : passes::LightingPass::Path::Fragment);
   skyboxPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
-  tonemapPass_.addTo(graph, frameTargets_, passFrame_);
+  // Tone mapping follows the lighting path: compute with compute lighting (where the output allows it).
+  tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute);
 }
 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {

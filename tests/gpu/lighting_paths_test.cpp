@@ -1,7 +1,8 @@
 // The two lighting paths (fragment: every light at every pixel; compute: lights culled per 16x16 tile)
 // render the default scene with 64 extra lights to the same image on lavapipe, validation on. Compared
 // as the app shows it: tone-mapped (Khronos PBR Neutral, the default) into an 8-bit sRGB target; the
-// mean absolute difference must stay under one code value (1/255) per channel. The light-count view
+// mean absolute difference must stay under one code value (1/255) per channel. (With compute lighting the
+// tone map runs in compute too, tonemap.comp, whose own sRGB encoding rounds a few pixels one code apart.) The light-count view
 // shows that the compute path really culls (tiles see fewer lights than the frame has). The same fixture
 // checks that the two G-buffer normal encodings (lib/packing.glsl) render alike.
 #include <gtest/gtest.h>

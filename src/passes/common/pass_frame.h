@@ -20,6 +20,7 @@ struct SharedLayouts {
 
 struct PassFrame {
   const upload::GpuScene* scene = nullptr;
+  std::uint32_t slot = 0;  // the frame-in-flight index: per-slot objects of this slot are free to rewrite
   VkDescriptorSet frameSet = VK_NULL_HANDLE;
   VkDescriptorSet environmentSet = VK_NULL_HANDLE;
   const shared::FrameUniforms* uniforms = nullptr;

@@ -32,12 +32,6 @@ vec3 barycentricsAt(vec4 c0, vec4 c1, vec4 c2, vec2 ndc) {
   return b / (b.x + b.y + b.z);
 }
 
-// The albedo target is R8G8B8A8_SRGB, written through an RGBA8_UNORM view: encode as the hardware would.
-vec3 srgbEncode(vec3 linear) {
-  linear = clamp(linear, 0.0, 1.0);
-  return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, greaterThan(linear, vec3(0.0031308)));
-}
-
 void main() {
   MaterialBin bin = bins[push.materialIndex];
   uint tile = tiles[min(bin.firstTile + gl_WorkGroupID.x, push.tileCapacity - 1u)];
@@ -90,6 +84,7 @@ void main() {
   vec4 color = mat3x4(v0.color, v1.color, v2.color) * b;
   vec4 baseColor = materialBaseColor(material, surface.coordinates, color);
   GBufferTexel texel = surfaceTexel(material, surface, baseColor);
+  // The albedo target is R8G8B8A8_SRGB, written through its RGBA8_UNORM view.
   imageStore(albedoImage, pixel, vec4(srgbEncode(texel.albedo.rgb), texel.albedo.a));
   imageStore(normalImage, pixel, texel.normal);
   imageStore(parametersImage, pixel, vec4(texel.parameters, 0.0, 0.0));
