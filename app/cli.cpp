@@ -69,6 +69,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   std::string vsync = "on";
   std::string lighting = "compute";
   std::string gbuffer = "visibility";
+  std::string shadowCache = "on";
 
   auto addCommon = [&](CLI::App& command) {
     command.add_option("scene", options.scenePath, "glTF 2.0 scene (.gltf or .glb); none: the built-in default scene");
@@ -94,8 +95,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--ibl-intensity", options.settings.iblIntensity, "scale of image-based lighting (default 1)");
     command.add_flag("!--no-ibl", options.settings.imageBasedLighting, "disable image-based lighting");
     command.add_flag("!--no-shadows", options.settings.shadows, "disable sun shadows");
-    command.add_flag("!--no-shadow-cache", options.settings.shadowCache,
-                     "render every shadow cascade every frame (default: keep cascades whose matrix did not change)");
+    command.add_option("--shadow-cache", shadowCache,
+                       "on: keep shadow cascades whose matrix did not change; off: render every cascade every frame "
+                       "(default on, off on lavapipe)");
     command.add_flag("!--no-multiscatter", options.settings.multiScatter, "disable multi-scatter energy compensation");
     command.add_flag("--gamma-output", options.settings.gammaOutput,
                      "encode the output with plain gamma 2.2 like the Khronos Sample Viewer (instead of sRGB)");
@@ -186,6 +188,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   } else {
     return fail("--gbuffer " + gbuffer + ": expected raster or visibility");
   }
+  options.shadowCacheGiven = app.count("--shadow-cache") > 0 || (bench->parsed() && bench->count("--shadow-cache") > 0);
+  if (shadowCache != "on" && shadowCache != "off") return fail("--shadow-cache " + shadowCache + ": expected on or off");
+  options.settings.shadowCache = shadowCache == "on";
   if (!std::isfinite(options.settings.exposureEv) || std::abs(options.settings.exposureEv) > 30.0f) {
     return fail("--exposure: expected a finite EV within +-30");
   }

@@ -35,6 +35,7 @@ struct Options {
   bool sunOff = false;
   bool lightingGiven = false;  // --lighting given; otherwise initialSettings() picks by device
   bool gbufferGiven = false;   // --gbuffer given; otherwise initialSettings() picks by device
+  bool shadowCacheGiven = false;  // --shadow-cache given; otherwise initialSettings() picks by device
   bool sampleViewer = false;  // --sample-viewer: gamma 2.2 output, the viewer's background, no sun
   renderer::RenderSettings settings;
   bool exposureGiven = false;  // otherwise the built-in scene uses its own exposure (see scene_setup.cpp)

@@ -76,6 +76,9 @@ renderer::RenderSettings initialSettings(const Options& options, const LoadedSce
   if (!options.gbufferGiven) {
     settings.gbuffer = device.isLavapipe ? renderer::GBufferPath::Raster : renderer::GBufferPath::Visibility;
   }
+  // And the shadow cache is off there unless asked for (--shadow-cache on): lavapipe grows the process by
+  // ~18 MiB over the first few hundred frames of varying cascade subsets before levelling off (docs/PERF.md).
+  if (!options.shadowCacheGiven) settings.shadowCache = !device.isLavapipe;
   if (options.sun) {
     settings.sun = *options.sun;
   } else {

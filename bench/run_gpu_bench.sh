@@ -62,8 +62,8 @@ draco_images() {
 visibility_checks() {
   draco_run draco-4k-1024-visibility 3840x2160 1024 compute 200 10 --gbuffer visibility
   draco_run draco-4k-1024-raster 3840x2160 1024 compute 200 10 --gbuffer raster
-  draco_run draco-4k-1024-visibility-no-shadow-cache 3840x2160 1024 compute 200 10 --gbuffer visibility --no-shadow-cache
-  draco_run draco-4k-1024-raster-no-shadow-cache 3840x2160 1024 compute 100 10 --gbuffer raster --no-shadow-cache
+  draco_run draco-4k-1024-visibility-no-shadow-cache 3840x2160 1024 compute 200 10 --gbuffer visibility --shadow-cache off
+  draco_run draco-4k-1024-raster-no-shadow-cache 3840x2160 1024 compute 100 10 --gbuffer raster --shadow-cache off
   draco_run draco-1080p-1024-visibility 1920x1080 1024 compute 200 10 --gbuffer visibility
   for path in raster visibility; do
     "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 --gbuffer $path \

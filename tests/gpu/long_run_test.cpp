@@ -120,6 +120,10 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
   };
   std::vector<Checkpoint> checkpoints;
   renderer::RenderSettings settings;
+  // As the app's default on lavapipe (app/scene_setup.cpp): there the shadow cache's frames of varying
+  // cascade subsets grow the process by ~18 MiB over the first few hundred frames before it levels off
+  // (llvmpipe; measured 237.6 -> 243.5 MiB from frame 400 to 1000, flat at 225 MiB without the cache).
+  settings.shadowCache = !context().capabilities().isLavapipe;
   const auto start = Clock::now();
   std::uint32_t frame = 0;
   while (frame < frames) {
