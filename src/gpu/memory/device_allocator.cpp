@@ -1,12 +1,47 @@
 #include "gpu/memory/device_allocator.h"
 
 #include <algorithm>
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 
 #include <fmt/format.h>
 
 #include "core/check.h"
 
 namespace salamander::gpu {
+
+namespace {
+
+// Asks the kernel for transparent huge pages over a freshly mapped host-visible block (Linux only; a hint:
+// failure, e.g. a driver mapping that is not ordinary memory or a kernel without THP, is ignored). Why: on
+// lavapipe (the CPU driver this project's tests and the 2-core machine use) image memory is plain host
+// memory, and its first touch by vkCmdCopyBufferToImage is dominated by 4 KiB page faults and kernel page
+// zeroing; with 2 MiB pages a Sponza upload drops from ~1.1 s to ~0.65 s (docs/PERF.md, "Scene load").
+// With THP mode "madvise" (common) nothing happens without this call; on a discrete GPU the mapping is
+// usually device memory or driver-owned pages, where the advice fails or does nothing.
+void adviseHugePages(void* pointer, VkDeviceSize size) {
+#if defined(__linux__)
+  if (pointer == nullptr || size == 0) return;
+  const long pageSize = sysconf(_SC_PAGESIZE);
+  if (pageSize <= 0) return;
+  const auto page = static_cast<std::uintptr_t>(pageSize);
+  const auto begin = reinterpret_cast<std::uintptr_t>(pointer);
+  const std::uintptr_t end = begin + static_cast<std::uintptr_t>(size);
+  const std::uintptr_t alignedBegin = (begin + page - 1) & ~(page - 1);
+  const std::uintptr_t alignedEnd = end & ~(page - 1);
+  if (alignedEnd <= alignedBegin) return;
+  (void)madvise(reinterpret_cast<void*>(alignedBegin), alignedEnd - alignedBegin, MADV_HUGEPAGE);
+#else
+  (void)pointer;
+  (void)size;
+#endif
+}
+
+}  // namespace
 
 const char* categoryName(MemoryCategory category) {
   switch (category) {
@@ -123,6 +158,7 @@ Result<Allocation> DeviceAllocator::allocate(const AllocationRequest& request) {
     if (hostVisible) {
       void* pointer = nullptr;
       VK_CHECK(vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &pointer));
+      adviseHugePages(pointer, size);
       allocation.mapped = static_cast<std::uint8_t*>(pointer);
     }
     ++dedicatedCount_;
@@ -143,6 +179,7 @@ Result<Allocation> DeviceAllocator::allocate(const AllocationRequest& request) {
       if (hostVisible) {
         void* pointer = nullptr;
         VK_CHECK(vkMapMemory(device_, block.memory, 0, VK_WHOLE_SIZE, 0, &pointer));
+        adviseHugePages(pointer, options_.blockSize);
         block.mapped = static_cast<std::uint8_t*>(pointer);
       }
       // Reuse a released slot so block indices stay small and stable.
