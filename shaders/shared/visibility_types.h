@@ -17,7 +17,7 @@ SHARED_CONST(uint, kMaterialBinScanSize, 256u);
 
 // Set 2 of the visibility compute passes.
 SHARED_CONST(uint, kVisibilitySet, 2u);
-SHARED_CONST(uint, kVisibilityImageBinding, 0u);   // R32_UINT ids, storage image (read)
+SHARED_CONST(uint, kVisibilityImageBinding, 0u);   // R32_UINT ids, sampled (texelFetch)
 SHARED_CONST(uint, kDrawTableBinding, 1u);         // DrawData[]
 SHARED_CONST(uint, kSceneIndicesBinding, 2u);      // uint[] (the scene's index buffer)
 SHARED_CONST(uint, kSceneVerticesBinding, 3u);     // Vertex[]
@@ -28,7 +28,7 @@ SHARED_CONST(uint, kNormalStorageBinding, 7u);
 SHARED_CONST(uint, kParametersStorageBinding, 8u);
 SHARED_CONST(uint, kEmissiveStorageBinding, 9u);
 
-// One material's share of the frame. The first three members are the VkDispatchIndirectCommand of that
+// One material's share of the frame (bin materialCount: the pixels where no surface is). The first three members are the VkDispatchIndirectCommand of that
 // material's resolve (one workgroup per tile), so a bin's offset in the buffer is its indirect offset.
 // Invariants after the prefix sum: groupCountX == tileCount, bins' tile ranges [firstTile, firstTile +
 // tileCount) are disjoint and in material order, cursor == 0 (the scatter pass counts it up to tileCount).
@@ -47,7 +47,7 @@ SHARED_OFFSET(MaterialBin, firstTile, 12);
 
 struct VisibilityPushConstants {
   uint materialIndex;  // resolve: the bin being resolved
-  uint materialCount;  // bins in the buffer
+  uint materialCount;  // materials; the buffer holds materialCount + 1 bins (the last: background)
   uint primitiveBits;  // see kVisibilityNone
   uint tileCapacity;   // entries of the tile list (overflowing tiles are dropped, never written out of range)
 };

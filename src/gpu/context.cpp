@@ -219,11 +219,16 @@ Status GpuContext::initialize(const ContextOptions& options) {
   capabilities_.depthClamp = supported.features.features.depthClamp;
   capabilities_.visibilityBuffer = supported.features.features.geometryShader &&
                                    supported.features.features.shaderStorageImageExtendedFormats;
-  for (VkFormat format : {VK_FORMAT_R32_UINT, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8_UNORM,
-                          VK_FORMAT_B10G11R11_UFLOAT_PACK32}) {
+  // The ids are rendered and sampled; the G-buffer targets are rendered (raster path) or stored (resolve).
+  const VkFormatFeatureFlags rendered = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT;
+  const std::pair<VkFormat, VkFormatFeatureFlags> needs[] = {
+      {VK_FORMAT_R32_UINT, rendered | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT},
+      {VK_FORMAT_R8G8B8A8_UNORM, rendered | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT},
+      {VK_FORMAT_R8G8_UNORM, rendered | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT},
+      {VK_FORMAT_B10G11R11_UFLOAT_PACK32, rendered | VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT}};
+  for (const auto& [format, needed] : needs) {
     VkFormatProperties formatProperties{};
     vkGetPhysicalDeviceFormatProperties(physicalDevice_, format, &formatProperties);
-    const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT;
     if ((formatProperties.optimalTilingFeatures & needed) != needed) capabilities_.visibilityBuffer = false;
   }
   capabilities_.timestampValidBits = family->timestampValidBits;

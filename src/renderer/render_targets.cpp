@@ -9,8 +9,7 @@ Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D
   RenderTargets targets;
   targets.extent_ = extent;
   const VkImageUsageFlags color = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-  const VkImageUsageFlags gbuffer =
-      color | (visibilityBuffer ? VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT : 0u);
+  const VkImageUsageFlags gbuffer = color | (visibilityBuffer ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u);
   struct Description {
     gpu::Image* image;
     VkFormat format;
@@ -30,8 +29,7 @@ Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D
        "hdr"},
   };
   if (visibilityBuffer) {
-    descriptions.push_back({&targets.visibility_, VK_FORMAT_R32_UINT,
-                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT, "visibility"});
+    descriptions.push_back({&targets.visibility_, VK_FORMAT_R32_UINT, color, "visibility"});
   }
   for (const Description& description : descriptions) {
     auto image = gpu::Image::create(context, {.format = description.format,

@@ -1,6 +1,6 @@
 // The renderer's own images: depth, G-buffer, HDR, the shadow map and (where the device runs the
 // visibility path) the visibility ids; with it, the G-buffer targets are also storage images (written by
-// the material resolve) and transfer destinations (cleared where no surface is). Recreated on resize (only when no
+// the material resolve). Recreated on resize (only when no
 // frame is in flight). Each target's last access is carried from one frame's graph to the next so that
 // the next frame's first write waits for the previous frame's reads (the contents are discarded: every
 // target is fully rewritten each frame).

@@ -1,6 +1,6 @@
-// Material classification of one kVisibilityTileSize^2 tile per workgroup: every material present in the
-// tile is visited once (in increasing index order) and handed to visitMaterial(material, tile) on the
-// first invocation. The includer defines visitMaterial before including this file.
+// Material classification of one kVisibilityTileSize^2 tile per workgroup: every bin present in the tile
+// (its materials, and the background bin where a pixel shows no surface) is visited once, in increasing
+// index order, and handed to visitMaterial(bin, tile) on the first invocation. The includer defines visitMaterial before including this file.
 //
 // Each round, the pending invocations agree on the smallest material still unvisited (a shared atomicMin);
 // the loop runs once per distinct material plus once, and its exit is uniform (all invocations read the
@@ -10,7 +10,7 @@ layout(local_size_x = kVisibilityTileSize, local_size_y = kVisibilityTileSize) i
 shared uint nextMaterial;
 
 void main() {
-  uint material = materialAt(ivec2(gl_GlobalInvocationID.xy));
+  uint material = binAt(ivec2(gl_GlobalInvocationID.xy));
   bool pending = material != kVisibilityNone;
   uint tile = gl_WorkGroupID.x | (gl_WorkGroupID.y << 16);
   for (;;) {

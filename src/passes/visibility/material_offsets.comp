@@ -10,9 +10,10 @@ shared uint runTotals[kMaterialBinScanSize];
 
 void main() {
   uint invocation = gl_LocalInvocationIndex;
-  uint perInvocation = (push.materialCount + kMaterialBinScanSize - 1u) / kMaterialBinScanSize;
-  uint begin = min(invocation * perInvocation, push.materialCount);
-  uint end = min(begin + perInvocation, push.materialCount);
+  uint binCount = push.materialCount + 1u;  // the materials and the background bin
+  uint perInvocation = (binCount + kMaterialBinScanSize - 1u) / kMaterialBinScanSize;
+  uint begin = min(invocation * perInvocation, binCount);
+  uint end = min(begin + perInvocation, binCount);
   uint runTotal = 0u;
   for (uint material = begin; material < end; ++material) runTotal += bins[material].tileCount;
   runTotals[invocation] = runTotal;

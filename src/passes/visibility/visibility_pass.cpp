@@ -69,8 +69,9 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
     SALAMANDER_TRY(uploader.uploadBuffer(
         pass.drawTable_, 0, {reinterpret_cast<const std::uint8_t*>(draws.data()), draws.size() * sizeof(shared::DrawData)}));
   }
+  // One bin per material plus the background bin (pixels without a surface).
   auto bins = gpu::Buffer::create(
-      context, {.size = std::max<std::uint32_t>(pass.materialCount_, 1) * sizeof(shared::MaterialBin),
+      context, {.size = (VkDeviceSize{pass.materialCount_} + 1) * sizeof(shared::MaterialBin),
                 .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT |
                          VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                 .category = gpu::MemoryCategory::RenderTargets,
@@ -80,7 +81,7 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
 
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   pass.setTable_ = gpu::DescriptorTable(context,
-                                        {{shared::kVisibilityImageBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute},
+                                        {{shared::kVisibilityImageBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
                                          {shared::kDrawTableBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute},
                                          {shared::kSceneIndicesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute},
                                          {shared::kSceneVerticesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute},
@@ -91,6 +92,14 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
                                          {shared::kParametersStorageBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute},
                                          {shared::kEmissiveStorageBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute}},
                                         1, "visibility");
+
+  pass.idSampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_NEAREST,
+                                                 .minFilter = VK_FILTER_NEAREST,
+                                                 .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                                 .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                                 .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                                 .maxLod = 0.0f,
+                                                 .name = "visibility id sampler"});
 
   // Raster: the depth prepass's layout and vertex stage, plus the id output.
   pass.rasterLayout_ = gpu::createPipelineLayout(context, {layouts.frame, layouts.material},
@@ -140,8 +149,8 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
 
 Status VisibilityPass::bindTargets(const FrameTargets& targets) {
   const std::uint32_t tiles = tilesAlong(targets.extent.width) * tilesAlong(targets.extent.height);
-  // A tile enters the list once per distinct material it shows: at most one per pixel.
-  const std::uint32_t perTile = std::min(shared::kVisibilityTileSize * shared::kVisibilityTileSize, std::max(materialCount_, 1u));
+  // A tile enters the list once per distinct bin it shows: at most one per pixel.
+  const std::uint32_t perTile = std::min(shared::kVisibilityTileSize * shared::kVisibilityTileSize, materialCount_ + 1);
   tileCapacity_ = tiles * perTile;
   auto list = gpu::Buffer::create(*context_, {.size = VkDeviceSize{tileCapacity_} * sizeof(std::uint32_t),
                                               .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -152,7 +161,8 @@ Status VisibilityPass::bindTargets(const FrameTargets& targets) {
   tilesState_ = {};
   const VkImageLayout storage = frame::accessState(frame::Use::StorageWriteCompute).layout;
   const std::vector<gpu::DescriptorWrite> writes = {
-      gpu::imageWrite(shared::kVisibilityImageBinding, targets.visibility.storageView, VK_NULL_HANDLE, storage),
+      gpu::imageWrite(shared::kVisibilityImageBinding, targets.visibility.view, idSampler_.get(),
+                      frame::accessState(frame::Use::SampledCompute).layout),
       gpu::bufferWrite(shared::kDrawTableBinding, drawTable_.handle()),
       gpu::bufferWrite(shared::kSceneIndicesBinding, scene_->indices.handle()),
       gpu::bufferWrite(shared::kSceneVerticesBinding, scene_->vertices.handle()),
@@ -179,6 +189,7 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   for (const upload::GpuDraw* draw : frame.opaqueDraws) visibleMaterials_.push_back(draw->material);
   std::sort(visibleMaterials_.begin(), visibleMaterials_.end());
   visibleMaterials_.erase(std::unique(visibleMaterials_.begin(), visibleMaterials_.end()), visibleMaterials_.end());
+  visibleMaterials_.push_back(materialCount_);  // the background bin
 
   graph.addPass("visibility", {{targets.depth.handle, Use::DepthAttachmentWrite}, {targets.visibility.handle, Use::ColorAttachmentWrite}},
                 {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
@@ -200,19 +211,8 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
                   endRendering(commandBuffer);
                 });
 
-  const std::vector<const TargetImage*> gbuffer = {&targets.albedo, &targets.normal, &targets.parameters, &targets.emissive};
-  std::vector<frame::ImageUse> cleared;
-  for (const TargetImage* target : gbuffer) cleared.push_back({target->handle, Use::TransferDestination});
-  graph.addPass("visibility clears", cleared, {{binsHandle_, Use::TransferDestination}},
-                [this, gbuffer](VkCommandBuffer commandBuffer) {
-                  vkCmdFillBuffer(commandBuffer, bins_.handle(), 0, VK_WHOLE_SIZE, 0);
-                  const VkClearColorValue black{};
-                  const VkImageSubresourceRange color{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-                  for (const TargetImage* target : gbuffer) {
-                    vkCmdClearColorImage(commandBuffer, target->image, frame::accessState(Use::TransferDestination).layout,
-                                         &black, 1, &color);
-                  }
-                });
+  graph.addPass("material bins reset", {}, {{binsHandle_, Use::TransferDestination}},
+                [this](VkCommandBuffer commandBuffer) { vkCmdFillBuffer(commandBuffer, bins_.handle(), 0, VK_WHOLE_SIZE, 0); });
 
   const shared::VisibilityPushConstants constants{.materialIndex = 0,
                                                   .materialCount = materialCount_,
@@ -226,7 +226,7 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   };
   const std::uint32_t columns = tilesAlong(targets.extent.width);
   const std::uint32_t rows = tilesAlong(targets.extent.height);
-  graph.addPass("material count", {{targets.visibility.handle, Use::StorageReadCompute}},
+  graph.addPass("material count", {{targets.visibility.handle, Use::SampledCompute}},
                 {{binsHandle_, Use::StorageBufferReadWriteCompute}},
                 [this, bindCompute, columns, rows](VkCommandBuffer commandBuffer) {
                   bindCompute(commandBuffer, countPipeline_.get());
@@ -237,15 +237,17 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
                   bindCompute(commandBuffer, offsetsPipeline_.get());
                   vkCmdDispatch(commandBuffer, 1, 1, 1);
                 });
-  graph.addPass("material scatter", {{targets.visibility.handle, Use::StorageReadCompute}},
+  graph.addPass("material scatter", {{targets.visibility.handle, Use::SampledCompute}},
                 {{binsHandle_, Use::StorageBufferReadWriteCompute}, {tilesHandle_, Use::StorageBufferWriteCompute}},
                 [this, bindCompute, columns, rows](VkCommandBuffer commandBuffer) {
                   bindCompute(commandBuffer, scatterPipeline_.get());
                   vkCmdDispatch(commandBuffer, columns, rows, 1);
                 });
 
-  std::vector<frame::ImageUse> resolved = {{targets.visibility.handle, Use::StorageReadCompute}};
-  for (const TargetImage* target : gbuffer) resolved.push_back({target->handle, Use::StorageWriteCompute});
+  std::vector<frame::ImageUse> resolved = {{targets.visibility.handle, Use::SampledCompute}};
+  for (const TargetImage* target : {&targets.albedo, &targets.normal, &targets.parameters, &targets.emissive}) {
+    resolved.push_back({target->handle, Use::StorageWriteCompute});
+  }
   graph.addPass("material resolve", resolved,
                 {{binsHandle_, Use::IndirectCommandRead},
                  {binsHandle_, Use::StorageBufferReadCompute},
@@ -257,8 +259,10 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
                                           shared::kFrameSet, 1, &frameSet, 0, nullptr);
                   vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, computeLayout_.get(),
                                           shared::kVisibilitySet, 1, &set_, 0, nullptr);
+                  // The visible materials, then the background bin (index materialCount_; it samples no
+                  // texture, but set 1 is part of the pipeline's interface: any material's set will do).
                   for (std::uint32_t material : visibleMaterials_) {
-                    const VkDescriptorSet textures = frame.scene->materialSets[material];
+                    const VkDescriptorSet textures = frame.scene->materialSets[material == materialCount_ ? 0 : material];
                     vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, computeLayout_.get(),
                                             shared::kMaterialSet, 1, &textures, 0, nullptr);
                     shared::VisibilityPushConstants perMaterial = constants;

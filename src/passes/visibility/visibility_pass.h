@@ -6,13 +6,14 @@
 // then does the material work in compute on every multiprocessor:
 //
 //   visibility       raster: depth (replaces the depth prepass) + R32_UINT ids, alpha mask applied here
-//   visibility clears transfer: zero the material bins; clear the G-buffer (pixels no surface covers)
-//   material count   compute, per 8x8 tile: count the tiles each material appears in
+//   material bins reset  transfer: zero the per-material bins
+//   material count   compute, per 8x8 tile: count the tiles each material (and the background) appears in
 //   material offsets compute, one workgroup: prefix sum -> each material's tile range + indirect dispatch
 //   material scatter compute, per tile: append the tile to each of its materials' ranges
 //   material resolve compute, one indirect dispatch per visible material with its texture set bound
 //                    (lavapipe has no descriptor indexing): rebuild the triangle, interpolate with
-//                    analytic derivatives, write the same G-buffer texels as gbuffer.frag
+//                    analytic derivatives, write the same G-buffer texels as gbuffer.frag; and one
+//                    dispatch of the background bin, zeroing the G-buffer where no surface is
 //
 // The G-buffer it leaves is the rasterized path's (same formats, same surfaceTexel()); the lighting and
 // later passes do not know which path ran. Requires DeviceCapabilities::visibilityBuffer and a scene whose
@@ -44,7 +45,7 @@ class VisibilityPass {
 
   // (Re)binds the targets and sizes the tile list for their extent. No frame may be in flight.
   Status bindTargets(const FrameTargets& targets);
-  // Declares the six passes above. `targets.visibility` must be valid.
+  // Declares the passes above. `targets.visibility` must be valid.
   void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame);
   // After the graph ran: the bins' and tiles' last accesses, for the next frame's first writes to wait on.
   void finishFrame(const frame::RenderGraph& graph);
@@ -58,7 +59,8 @@ class VisibilityPass {
   std::uint32_t materialCount_ = 0;
   std::uint32_t tileCapacity_ = 0;
   gpu::Buffer drawTable_;  // DrawData per opaque draw, static
-  gpu::Buffer bins_;       // MaterialBin per material
+  gpu::Buffer bins_;       // MaterialBin per material, then the background bin
+  gpu::UniqueSampler idSampler_;  // nearest, for texelFetch of the ids
   gpu::Buffer tiles_;      // packed tile coordinates, sized for the extent
   gpu::DescriptorTable setTable_;  // set 2
   VkDescriptorSet set_ = VK_NULL_HANDLE;
@@ -68,7 +70,7 @@ class VisibilityPass {
   gpu::UniquePipeline countPipeline_, offsetsPipeline_, scatterPipeline_, resolvePipeline_;
   frame::BufferHandle binsHandle_, tilesHandle_;
   frame::AccessState binsState_, tilesState_;
-  std::vector<std::uint32_t> visibleMaterials_;  // this frame's, sorted; valid until the graph executed
+  std::vector<std::uint32_t> visibleMaterials_;  // this frame's, sorted, + the background bin; valid until the graph executed
 };
 
 }  // namespace salamander::passes
