@@ -71,6 +71,11 @@ class SynchronizationValidationTest : public GpuTest {
     debugView.debugView = shared::kViewShadowCascades;
     renderer::RenderSettings lightCountView = fragment;
     lightCountView.debugView = shared::kViewLightCount;
+    renderer::RenderSettings visibility;  // the visibility G-buffer path (passes/visibility)
+    visibility.gbuffer = renderer::GBufferPath::Visibility;
+    renderer::RenderSettings visibilityFragment = visibility;
+    visibilityFragment.lighting = renderer::LightingPath::Fragment;
+    visibilityFragment.shadowCache = false;
     const Variant variants[] = {
         {"compute lighting", compute, 0},
         {"fragment lighting", fragment, 0},
@@ -78,6 +83,8 @@ class SynchronizationValidationTest : public GpuTest {
         {"shadow cascade view", debugView, 0},
         {"compute lighting with 200 point lights", compute, 200},
         {"fragment lighting, light count view, 200 point lights", lightCountView, 200},
+        {"visibility G-buffer", visibility, 0},
+        {"visibility G-buffer, fragment lighting, no shadow cache, 200 point lights", visibilityFragment, 200},
     };
     std::printf("%s: upload and bake %.1f s\n", scene.name.c_str(), secondsSince(start));
     for (const Variant& variant : variants) {
@@ -93,6 +100,7 @@ class SynchronizationValidationTest : public GpuTest {
     ASSERT_TRUE(render.session->resize(resized).ok());
     const output::ReadbackImage image = render.session->render(3, camera, compute);
     EXPECT_EQ(image.width, resized.width);
+    (void)render.session->render(2, camera, visibility);  // the tile list resized with the targets
     expectNoNewMessages(before, "after a resize");
     std::printf("%s: %zu triangles, everything in %.1f s\n", scene.name.c_str(),
                 static_cast<std::size_t>(scene.triangleCount()), secondsSince(start));
