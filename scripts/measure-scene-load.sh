@@ -3,9 +3,9 @@
 #
 #   scripts/measure-scene-load.sh [BINARY] [SCENE.gltf] [RUNS]
 #
-# Run 1 starts with a new, empty texture cache (SALAMANDER_CACHE_DIR, filled by that run); runs 2..RUNS
-# read it. Before every run the page cache of the scene's folder, of its sibling glTF folder (Sponza-bench
-# refers to ../glTF/ for its images) and of the texture cache is evicted (scripts/evict-page-cache.py), so
+# Run 1 starts with new, empty texture and geometry caches (SALAMANDER_CACHE_DIR, filled by that run);
+# runs 2..RUNS read them. Before every run the page cache of the scene's folder, of its sibling glTF folder (Sponza-bench
+# refers to ../glTF/ for its images) and of the caches is evicted (scripts/evict-page-cache.py), so
 # every run reads from disk. Prints each run's load line (parse, decode, process, upload as the app prints
 # them) and the sum of the four, which is what PERF.md calls the scene total. The IBL bake (not part of the
 # scene) runs with a small cube (--env-size 32) to keep runs short; it comes after the upload and does not
@@ -27,6 +27,6 @@ for run in $(seq 1 "$runs"); do
            --out "$cache/out.png" "$scene" 2>&1 | grep -m1 '^load:')
   total=$(echo "$line" | sed -E 's/.*parse ([0-9]+) ms, decode ([0-9]+) ms, process ([0-9]+) ms, upload ([0-9]+) ms.*/\1 \2 \3 \4/' |
             awk '{print $1 + $2 + $3 + $4}')
-  echo "run $run (load average $load, cache $(du -sm "$cache/textures" 2>/dev/null | cut -f1) MiB after): $line"
+  echo "run $run (load average $load, texture cache $(du -sm "$cache/textures" 2>/dev/null | cut -f1) MiB, geometry cache $(du -sm "$cache/geometry" 2>/dev/null | cut -f1) MiB after): $line"
   echo "run $run scene total (parse + decode + process + upload): $total ms"
 done

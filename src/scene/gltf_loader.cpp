@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/log.h"
+#include "scene/geometry_cache.h"
 #include "scene/gltf_loader.h"
 #include "scene/mip_chain.h"
 
@@ -91,6 +92,66 @@ std::string trimmed(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
   std::replace(text.begin(), text.end(), '\n', ';');
   return text;
+}
+
+// The external buffer files of `model` (data URIs and a .glb's own chunk are part of the scene file);
+// nothing when one cannot be found (the load then reports it, or the geometry cache is just not used).
+std::optional<std::vector<std::filesystem::path>> externalBufferFiles(const tinygltf::Model& model,
+                                                                      const std::filesystem::path& baseDirectory) {
+  std::vector<std::filesystem::path> files;
+  for (const tinygltf::Buffer& buffer : model.buffers) {
+    if (buffer.uri.empty() || buffer.uri.rfind("data:", 0) == 0) continue;
+    std::error_code code;
+    std::filesystem::path file = baseDirectory / gltf::decodeUri(buffer.uri);
+    if (!std::filesystem::is_regular_file(file, code)) file = baseDirectory / buffer.uri;
+    if (!std::filesystem::is_regular_file(file, code)) return std::nullopt;
+    files.push_back(std::move(file));
+  }
+  return files;
+}
+
+// Fills scene.meshes, vertices and indices from the geometry cache (Hit) or by loadMeshes, storing the
+// result for the next load. Cache problems only ever cost the cache: they never fail the load.
+Status loadOrCacheMeshes(const tinygltf::Model& model, const gltf::JsonPrepass& prepass, CpuScene& scene,
+                         gltf::Warnings& warnings, const std::optional<GeometryCache>& cache,
+                         const std::filesystem::path& sceneFile, const std::filesystem::path& baseDirectory) {
+  std::optional<GeometryCacheKey> key;
+  if (cache) {
+    if (auto buffers = externalBufferFiles(model, baseDirectory)) key = geometryCacheKeyForFiles(sceneFile, *buffers);
+  }
+  if (key) {
+    CachedGeometry cached;
+    std::string problem;
+    const GeometryCacheLookup lookup = cache->read(*key, cached, &problem);
+    if (lookup == GeometryCacheLookup::Hit) {
+      scene.vertices = std::move(cached.vertices);
+      scene.indices = std::move(cached.indices);
+      scene.meshes = std::move(cached.meshes);
+      for (const std::string& warning : cached.warnings) warnings.add(warning);
+      return success();
+    }
+    if (lookup == GeometryCacheLookup::Corrupt) {
+      // Not a CpuScene warning: the scene is fine, only the cache was damaged (and is rewritten below).
+      log::warn("geometry cache entry {} is ignored ({}); the geometry is processed again",
+                cache->entryPath(key->identity).string(), problem);
+    }
+  }
+  const std::size_t warningsBefore = scene.warnings.size();
+  SALAMANDER_TRY(gltf::loadMeshes(model, prepass, scene, warnings));
+  if (key && key->settled) {
+    // The messages without the "<file>: " prefix Warnings::add gives them, so a hit can add them again.
+    const std::string prefix = warnings.file() + ": ";
+    std::vector<std::string> messages;
+    for (std::size_t index = warningsBefore; index < scene.warnings.size(); ++index) {
+      const std::string& line = scene.warnings[index];
+      messages.push_back(line.rfind(prefix, 0) == 0 ? line.substr(prefix.size()) : line);
+    }
+    std::string problem;
+    if (!cache->write(*key, scene.vertices, scene.indices, scene.meshes, messages, &problem)) {
+      log::warn("geometry cache: {}", problem);
+    }
+  }
+  return success();
 }
 
 }  // namespace
@@ -196,7 +257,17 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   ImageDecoder decoder(std::move(encodedImages), threads, textureCache ? &*textureCache : nullptr);
 
   const Clock::time_point processStart = Clock::now();
-  if (auto status = loadMeshes(model, prepass, scene, warnings); !status.ok()) return withFile(status.error());
+  std::optional<GeometryCache> geometryCache;
+  if (options.useGeometryCache) {
+    std::filesystem::path directory =
+        options.geometryCacheDirectory.empty() ? GeometryCache::defaultDirectory() : options.geometryCacheDirectory;
+    if (!directory.empty()) geometryCache.emplace(std::move(directory));
+  }
+  if (auto status = loadOrCacheMeshes(model, prepass, scene, warnings, geometryCache, absolute.lexically_normal(),
+                                      baseDirectory);
+      !status.ok()) {
+    return withFile(status.error());
+  }
   if (auto status = loadNodes(model, options.sceneIndex, scene, warnings); !status.ok()) {
     return withFile(status.error());
   }

@@ -18,6 +18,10 @@ struct GltfLoadOptions {
   // second load of the same scene skips image decoding. The pixels are the same either way.
   bool useTextureCache = true;
   std::filesystem::path textureCacheDirectory;  // empty: TextureCache::defaultDirectory()
+  // The processed meshes (vertices with generated normals and tangents, indices, primitives) are looked up
+  // in and stored to the geometry cache (scene/geometry_cache.h). The result is the same either way.
+  bool useGeometryCache = true;
+  std::filesystem::path geometryCacheDirectory;  // empty: GeometryCache::defaultDirectory()
 };
 
 Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
