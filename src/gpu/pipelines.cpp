@@ -25,6 +25,7 @@ std::string shaderVariant(const GpuContext& context, const std::string& fileName
   if (context.profile().bufferDeviceAddress) return fileName;
   if (fileName == "scene.vert") return "scene_no_bda.vert";
   if (fileName == "shadow.vert") return "shadow_no_bda.vert";
+  if (fileName == "visibility.vert") return "visibility_no_bda.vert";
   return fileName;
 }
 

@@ -101,13 +101,13 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
                                                  .maxLod = 0.0f,
                                                  .name = "visibility id sampler"});
 
-  // Raster: the depth prepass's layout and vertex stage, plus the id output.
+  // Raster: the depth prepass's layout, plus the id output.
   pass.rasterLayout_ = gpu::createPipelineLayout(context, {layouts.frame, layouts.material},
                                                  sizeof(shared::DrawPushConstants), "visibility raster layout");
   const std::uint32_t explicitGradients = materialSpecialization(context).front();
   gpu::GraphicsPipelineDescription description{
       .name = "visibility (opaque)",
-      .vertexShader = "scene.vert",
+      .vertexShader = "visibility.vert",
       .fragmentShader = "visibility.frag",
       .layout = pass.rasterLayout_.get(),
       .colorFormats = {VK_FORMAT_R32_UINT},
@@ -121,6 +121,7 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
   if (!opaque) return opaque.error();
   pass.opaquePipeline_ = std::move(opaque).value();
   description.name = "visibility (alpha mask)";
+  description.vertexShader = "scene.vert";  // the mask needs the texture coordinates and colours
   description.fragmentShader = "visibility_mask.frag";
   auto mask = gpu::createGraphicsPipeline(context, description);
   if (!mask) return mask.error();
