@@ -1,8 +1,8 @@
 // Geometry cache: the processed meshes of a glTF scene (what loadMeshes makes of it: vertices with their
 // generated normals and tangents, triangle-list indices, meshes and primitives with their bounds, and the
 // warnings that step gave) stored on disk, so that loading the same scene again skips that step (on
-// Sponza the process step of a cached load goes from ~0.18 to ~0.08 s, docs/PERF.md "Scene load"). Materials and nodes are cheap and still
-// converted from the parsed file.
+// Sponza the process step of a cached load goes from ~0.18 to ~0.08 s, docs/PERF.md "Scene load").
+// Materials and nodes are cheap and still converted from the parsed file.
 //
 // Where: one file per scene in <cache directory>/geometry/ (the base directory of the texture cache:
 // $SALAMANDER_CACHE_DIR, else $XDG_CACHE_HOME/salamander, else ~/.cache/salamander), named by a hash of the

@@ -43,7 +43,9 @@ void writeBytes(const fs::path& path, const Bytes& bytes) {
   stream.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
-void age(const fs::path& path) { fs::last_write_time(path, fs::file_time_type::clock::now() - std::chrono::minutes(5)); }
+void age(const fs::path& path) {
+  fs::last_write_time(path, fs::file_time_type::clock::now() - std::chrono::minutes(5));
+}
 
 GeometryCacheKey keyFor(std::uint64_t stamp) {
   return {.identity = "/scene/a.gltf",
@@ -175,7 +177,8 @@ fs::path writeTriangleScene(const fs::path& directory, float z) {
        {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, z}},
          {"max", {1, 1, z}}}}},
       {"meshes",
-       {{{"name", "triangle"}, {"primitives", {{{"attributes", {{"POSITION", 0}}}}, {{"attributes", {{"POSITION", 0}}}, {"mode", 0}}}}}}},
+       {{{"name", "triangle"},
+         {"primitives", {{{"attributes", {{"POSITION", 0}}}}, {{"attributes", {{"POSITION", 0}}}, {"mode", 0}}}}}}},
       {"nodes", {{{"mesh", 0}}}},
       {"scenes", {{{"nodes", {0}}}}},
       {"scene", 0}};
