@@ -29,6 +29,14 @@
 // value every call (0..256) therefore grows the host by each new variant until every value has been seen
 // (measured: +9.7 MiB over 600 frames, a different count each call); cycling through eight counts it is flat
 // to 0.25 MiB after warm-up. The churn the issue asks for (the count changes every few frames) is kept.
+//
+// Transparent huge pages: the allocator advises huge pages for host-visible texture and geometry blocks
+// (src/gpu/memory/device_allocator.cpp), and khugepaged collapses advised ranges into 2 MiB pages
+// whenever it gets round to them, which moves RSS by megabytes at moments no test controls (seen: a
+// +9.6 MiB step between two checkpoints in a CI run). That is not a leak, and it would make an RSS bound
+// meaningless, so the fixture turns THP off for its own process (prctl PR_SET_THP_DISABLE) before any
+// memory is allocated; everything else runs exactly as in the app.
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -65,6 +73,7 @@ double mebibytes(std::uint64_t bytes) { return static_cast<double>(bytes) / (102
 class LongRunTest : public GpuTest {
  protected:
   void SetUp() override {
+    ASSERT_EQ(prctl(PR_SET_THP_DISABLE, 1, 0, 0, 0), 0) << "cannot turn transparent huge pages off";
     GpuTest::SetUp();
     if (HasFatalFailure()) return;
     scene_ = scene::makeDefaultScene();

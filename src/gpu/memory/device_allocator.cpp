@@ -20,16 +20,9 @@ namespace {
 // failure, e.g. a driver mapping that is not ordinary memory or a kernel without THP, is ignored). Why: on
 // lavapipe (the CPU driver this project's tests and the 2-core machine use) image memory is plain host
 // memory, and its first touch by vkCmdCopyBufferToImage is dominated by 4 KiB page faults and kernel page
-// zeroing; with 2 MiB pages a Sponza upload drops from ~1.1 s to ~0.1-0.4 s (docs/PERF.md, "Scene load").
-// With THP mode "madvise" (common) nothing happens without this call.
-// Only memory for textures and geometry (written once, kept for the scene's life) is advised, and it gets
-// blocks of its own: in a shared block every render target reallocated on a resize touched whole 2 MiB
-// pages at its new place, growing the process in 2 MiB steps (the long-run memory test saw +8 MiB). On a
-// discrete GPU textures and geometry are not host-visible, so nothing changes there.
-bool wantsHugePages(MemoryCategory category) {
-  return category == MemoryCategory::Textures || category == MemoryCategory::Geometry;
-}
-
+// zeroing; with 2 MiB pages a Sponza upload drops from ~1.1 s to ~0.65 s (docs/PERF.md, "Scene load").
+// With THP mode "madvise" (common) nothing happens without this call; on a discrete GPU the mapping is
+// usually device memory or driver-owned pages, where the advice fails or does nothing.
 void adviseHugePages(void* pointer, VkDeviceSize size) {
 #if defined(__linux__)
   if (pointer == nullptr || size == 0) return;
@@ -156,7 +149,6 @@ Result<Allocation> DeviceAllocator::allocate(const AllocationRequest& request) {
       .category = request.category,
       .coherent = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0,
   };
-  const bool hugePages = hostVisible && wantsHugePages(request.category);
   const bool dedicated = request.prefersDedicated || size >= options_.blockSize / 2;
   if (dedicated) {
     auto memory = allocateMemory(size, *memoryType, request, true);
@@ -166,7 +158,7 @@ Result<Allocation> DeviceAllocator::allocate(const AllocationRequest& request) {
     if (hostVisible) {
       void* pointer = nullptr;
       VK_CHECK(vkMapMemory(device_, allocation.memory, 0, VK_WHOLE_SIZE, 0, &pointer));
-      if (hugePages) adviseHugePages(pointer, size);
+      adviseHugePages(pointer, size);
       allocation.mapped = static_cast<std::uint8_t*>(pointer);
     }
     ++dedicatedCount_;
@@ -175,22 +167,19 @@ Result<Allocation> DeviceAllocator::allocate(const AllocationRequest& request) {
     std::size_t blockIndex = 0;
     for (; blockIndex < blocks_.size(); ++blockIndex) {
       Block& block = blocks_[blockIndex];
-      if (block.memory == VK_NULL_HANDLE || block.memoryType != *memoryType || block.kind != request.kind ||
-          block.hugePages != hugePages) {
-        continue;
-      }
+      if (block.memory == VK_NULL_HANDLE || block.memoryType != *memoryType || block.kind != request.kind) continue;
       range = block.ranges->allocate(size, request.requirements.alignment);
       if (range) break;
     }
     if (!range) {
       auto memory = allocateMemory(options_.blockSize, *memoryType, request, false);
       if (!memory) return memory.error();
-      Block block{.memory = *memory, .memoryType = *memoryType, .kind = request.kind, .hugePages = hugePages,
+      Block block{.memory = *memory, .memoryType = *memoryType, .kind = request.kind,
                   .ranges = std::make_unique<RangeAllocator>(options_.blockSize)};
       if (hostVisible) {
         void* pointer = nullptr;
         VK_CHECK(vkMapMemory(device_, block.memory, 0, VK_WHOLE_SIZE, 0, &pointer));
-        if (hugePages) adviseHugePages(pointer, options_.blockSize);
+        adviseHugePages(pointer, options_.blockSize);
         block.mapped = static_cast<std::uint8_t*>(pointer);
       }
       // Reuse a released slot so block indices stay small and stable.

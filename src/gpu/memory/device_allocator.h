@@ -105,7 +105,6 @@ class DeviceAllocator {
     VkDeviceMemory memory = VK_NULL_HANDLE;
     std::uint32_t memoryType = 0;
     ResourceKind kind = ResourceKind::Buffer;
-    bool hugePages = false;  // mapped textures and geometry only, advised huge pages (device_allocator.cpp)
     std::uint8_t* mapped = nullptr;
     std::unique_ptr<RangeAllocator> ranges;
   };
