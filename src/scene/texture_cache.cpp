@@ -159,6 +159,7 @@ constexpr std::uint64_t kPrime2 = 0xC2B2AE3D27D4EB4Full;
 class StreamingChecksum {
  public:
   void update(const std::uint8_t* data, std::size_t size) {
+    if (size == 0) return;  // data may be null then (an empty vector), which memcpy must not see
     total_ += size;
     if (pendingSize_ > 0) {
       const std::size_t taken = std::min(size, kBlock - pendingSize_);
