@@ -6,7 +6,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <limits>
@@ -15,10 +14,17 @@
 
 #include <fmt/format.h>
 
+#include "scene/cache_file.h"
 #include "scene/texture_cache.h"
 
 namespace salamander::scene {
 namespace {
+
+using cache_file::FileDescriptor;
+using cache_file::get;
+using cache_file::put;
+using cache_file::readExactly;
+using cache_file::systemMessage;
 
 // Entry layout, little-endian as the machine that wrote it:
 //   magic[8] version:u32 vertexBytes:u32 keyLength:u64 metaLength:u64 vertexCount:u64 indexCount:u64
@@ -34,18 +40,6 @@ constexpr std::uint64_t kMaximumKeyBytes = 1u << 20;
 constexpr std::uint64_t kMaximumMetaBytes = 1ull << 30;
 constexpr std::uint64_t kMaximumElements = std::numeric_limits<std::uint32_t>::max();
 constexpr const char* kEntryExtension = ".geo";
-constexpr const char* kTemporaryMarker = ".tmp-";
-
-template <typename T>
-void put(std::uint8_t* bytes, std::size_t offset, T value) {
-  std::memcpy(bytes + offset, &value, sizeof(T));
-}
-template <typename T>
-T get(const std::uint8_t* bytes, std::size_t offset) {
-  T value{};
-  std::memcpy(&value, bytes + offset, sizeof(T));
-  return value;
-}
 
 template <typename T>
 void append(std::vector<std::uint8_t>& out, T value) {
@@ -82,51 +76,6 @@ class Reader {
   std::span<const std::uint8_t> bytes_;
   std::size_t offset_ = 0;
 };
-
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int descriptor) : descriptor_(descriptor) {}
-  ~FileDescriptor() {
-    if (descriptor_ >= 0) ::close(descriptor_);
-  }
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  [[nodiscard]] int get() const { return descriptor_; }
-  bool close() {
-    const int descriptor = descriptor_;
-    descriptor_ = -1;
-    return descriptor < 0 || ::close(descriptor) == 0;
-  }
-
- private:
-  int descriptor_;
-};
-
-bool readExactly(int descriptor, void* destination, std::size_t size) {
-  auto* bytes = static_cast<std::uint8_t*>(destination);
-  while (size > 0) {
-    const ssize_t count = ::read(descriptor, bytes, size);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) return false;
-    bytes += count;
-    size -= static_cast<std::size_t>(count);
-  }
-  return true;
-}
-
-bool writeExactly(int descriptor, const void* source, std::size_t size) {
-  const auto* bytes = static_cast<const std::uint8_t*>(source);
-  while (size > 0) {
-    const ssize_t count = ::write(descriptor, bytes, size);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) return false;
-    bytes += count;
-    size -= static_cast<std::size_t>(count);
-  }
-  return true;
-}
-
-std::string systemMessage(int error) { return std::generic_category().message(error); }
 
 std::span<const std::uint8_t> asBytes(const void* data, std::size_t size) {
   return {static_cast<const std::uint8_t*>(data), size};
@@ -335,31 +284,9 @@ bool GeometryCache::write(const GeometryCacheKey& key, std::span<const Vertex> v
   put(header, 48, contentChecksumOf(meta, vertexBytes, indexBytes));
   put(header, kHeaderChecksumOffset, headerChecksumOf(header, storedKey));
 
-  std::error_code code;
-  std::filesystem::create_directories(directory_, code);
-  if (code) return fail(fmt::format("cannot create {} ({})", directory_.string(), code.message()));
-  static std::atomic<std::uint64_t> counter{0};
-  const std::filesystem::path path = entryPath(key.identity);
-  const std::filesystem::path temporary =
-      fmt::format("{}{}{}-{}", path.string(), kTemporaryMarker, ::getpid(), counter.fetch_add(1));
-  FileDescriptor file(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-  if (file.get() < 0) return fail(fmt::format("cannot create {} ({})", temporary.string(), systemMessage(errno)));
-  const bool written = writeExactly(file.get(), header, kHeaderBytes) &&
-                       writeExactly(file.get(), storedKey.data(), storedKey.size()) &&
-                       writeExactly(file.get(), meta.data(), meta.size()) &&
-                       writeExactly(file.get(), vertexBytes.data(), vertexBytes.size()) &&
-                       writeExactly(file.get(), indexBytes.data(), indexBytes.size());
-  const int writeError = errno;
-  if (!file.close() || !written) {
-    ::unlink(temporary.c_str());
-    return fail(fmt::format("cannot write {} ({})", temporary.string(), systemMessage(writeError)));
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int renameError = errno;
-    ::unlink(temporary.c_str());
-    return fail(fmt::format("cannot rename into {} ({})", path.string(), systemMessage(renameError)));
-  }
-  return true;
+  const std::span<const std::uint8_t> parts[] = {header, storedKey, meta, vertexBytes, indexBytes};
+  std::string why;
+  return cache_file::publish(entryPath(key.identity), parts, why) || fail(std::move(why));
 }
 
 }  // namespace salamander::scene

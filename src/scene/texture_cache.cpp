@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <bit>
 #include <cerrno>
 #include <chrono>
@@ -23,10 +22,18 @@
 
 #include <fmt/format.h>
 
+#include "scene/cache_file.h"
 #include "scene/mip_chain.h"
 
 namespace salamander::scene {
 namespace {
+
+using cache_file::FileDescriptor;
+using cache_file::get;
+using cache_file::kTemporaryMarker;
+using cache_file::put;
+using cache_file::readExactly;
+using cache_file::systemMessage;
 
 // Entry layout, little-endian as the machine that wrote it (a cache is never shared across machines):
 //   magic[8] version:u32 identityLength:u32 sourceSize:u64 sourceStamp:u64 width:u32 height:u32
@@ -44,7 +51,6 @@ constexpr std::uint32_t kMaximumIdentityBytes = 1u << 16;
 constexpr std::uint64_t kMaximumPixelBytes = 1ull << 30;
 constexpr std::size_t kReadChunkBytes = 256u << 10;
 constexpr const char* kEntryExtension = ".tex";
-constexpr const char* kTemporaryMarker = ".tmp-";
 
 struct Header {
   std::uint32_t version = 0;
@@ -58,18 +64,6 @@ struct Header {
   std::uint64_t pixelChecksum = 0;
   std::uint64_t headerChecksum = 0;
 };
-
-template <typename T>
-void put(std::uint8_t* bytes, std::size_t offset, T value) {
-  std::memcpy(bytes + offset, &value, sizeof(T));
-}
-
-template <typename T>
-T get(const std::uint8_t* bytes, std::size_t offset) {
-  T value{};
-  std::memcpy(&value, bytes + offset, sizeof(T));
-  return value;
-}
 
 void encodeHeader(const Header& header, std::uint8_t* bytes) {
   std::memcpy(bytes, kMagic, sizeof(kMagic));
@@ -103,52 +97,6 @@ std::uint64_t headerChecksumOf(const std::uint8_t* headerBytes, std::string_view
   covered.insert(covered.end(), identity.begin(), identity.end());
   return textureCacheChecksum(covered);
 }
-
-// Closes the descriptor on every return path.
-class FileDescriptor {
- public:
-  explicit FileDescriptor(int descriptor) : descriptor_(descriptor) {}
-  ~FileDescriptor() {
-    if (descriptor_ >= 0) ::close(descriptor_);
-  }
-  FileDescriptor(const FileDescriptor&) = delete;
-  FileDescriptor& operator=(const FileDescriptor&) = delete;
-  [[nodiscard]] int get() const { return descriptor_; }
-  // Closes now and reports whether the close succeeded (a failed close can mean lost writes).
-  bool close() {
-    const int descriptor = descriptor_;
-    descriptor_ = -1;
-    return descriptor < 0 || ::close(descriptor) == 0;
-  }
-
- private:
-  int descriptor_;
-};
-
-// Reads exactly `size` bytes; false on an error or a short file.
-bool readExactly(int descriptor, std::uint8_t* destination, std::size_t size) {
-  while (size > 0) {
-    const ssize_t count = ::read(descriptor, destination, size);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) return false;
-    destination += count;
-    size -= static_cast<std::size_t>(count);
-  }
-  return true;
-}
-
-bool writeExactly(int descriptor, const std::uint8_t* source, std::size_t size) {
-  while (size > 0) {
-    const ssize_t count = ::write(descriptor, source, size);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) return false;
-    source += count;
-    size -= static_cast<std::size_t>(count);
-  }
-  return true;
-}
-
-std::string systemMessage(int error) { return std::generic_category().message(error); }
 
 constexpr std::uint64_t kPrime1 = 0x9E3779B185EBCA87ull;
 constexpr std::uint64_t kPrime2 = 0xC2B2AE3D27D4EB4Full;
@@ -387,9 +335,6 @@ bool TextureCache::write(const TextureCacheKey& key, const Image& image, std::st
   }
   StreamingChecksum pixelChecksum;
   for (const std::span<const std::uint8_t> part : payload) pixelChecksum.update(part.data(), part.size());
-  std::error_code code;
-  std::filesystem::create_directories(directory_, code);
-  if (code) return fail(fmt::format("cannot create {} ({})", directory_.string(), code.message()));
 
   Header header{.version = kTextureCacheFormatVersion,
                 .identityLength = static_cast<std::uint32_t>(key.identity.size()),
@@ -405,28 +350,9 @@ bool TextureCache::write(const TextureCacheKey& key, const Image& image, std::st
   encodeHeader(header, head.data());
   head.insert(head.end(), key.identity.begin(), key.identity.end());
 
-  // A name no other writer (thread or process) uses; the rename makes the entry appear whole.
-  static std::atomic<std::uint64_t> counter{0};
-  const std::filesystem::path path = entryPath(key.identity);
-  const std::filesystem::path temporary =
-      fmt::format("{}{}{}-{}", path.string(), kTemporaryMarker, ::getpid(), counter.fetch_add(1));
-  FileDescriptor file(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644));
-  if (file.get() < 0) return fail(fmt::format("cannot create {} ({})", temporary.string(), systemMessage(errno)));
-  bool written = writeExactly(file.get(), head.data(), head.size());
-  for (const std::span<const std::uint8_t> part : payload) {
-    written = written && writeExactly(file.get(), part.data(), part.size());
-  }
-  const int writeError = errno;
-  if (!file.close() || !written) {
-    ::unlink(temporary.c_str());
-    return fail(fmt::format("cannot write {} ({})", temporary.string(), systemMessage(writeError)));
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const int renameError = errno;
-    ::unlink(temporary.c_str());
-    return fail(fmt::format("cannot rename into {} ({})", path.string(), systemMessage(renameError)));
-  }
-  return true;
+  payload.insert(payload.begin(), head);  // the entry: header + identity, then the pixels
+  std::string why;
+  return cache_file::publish(entryPath(key.identity), payload, why) || fail(std::move(why));
 }
 
 std::uint64_t TextureCache::trim(std::uint64_t limitBytes) const {
