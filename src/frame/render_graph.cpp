@@ -38,7 +38,6 @@ const char* useName(Use use) {
     case Use::SampledDepthCompute: return "SampledDepthCompute";
     case Use::StorageWriteCompute: return "StorageWriteCompute";
     case Use::StorageReadWriteCompute: return "StorageReadWriteCompute";
-    case Use::StorageReadCompute: return "StorageReadCompute";
     case Use::TransferSource: return "TransferSource";
     case Use::TransferDestination: return "TransferDestination";
     case Use::Present: return "Present";
@@ -346,8 +345,6 @@ AccessState accessState(Use use) {
     case Use::StorageReadWriteCompute:
       return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
               VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
-    case Use::StorageReadCompute:
-      return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT};
     case Use::TransferSource:
       return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
               VK_ACCESS_2_TRANSFER_READ_BIT};

@@ -48,7 +48,6 @@ enum class Use : std::uint8_t {
   SampledDepthCompute,        // DEPTH_READ_ONLY_OPTIMAL sampled in a compute shader
   StorageWriteCompute,        // GENERAL, compute storage write
   StorageReadWriteCompute,    // GENERAL, compute storage read+write
-  StorageReadCompute,         // GENERAL, compute storage read (imageLoad)
   TransferSource,             // TRANSFER_SRC_OPTIMAL, copy/blit read
   TransferDestination,        // TRANSFER_DST_OPTIMAL, copy/blit/clear write
   Present,                    // PRESENT_SRC_KHR, no stage/access: the present semaphore signal orders it
