@@ -1,14 +1,15 @@
 // Long runs: many headless frames of the default scene with per-frame churn (the camera moves every frame,
 // the number of point lights changes every few frames, the offscreen target is resized periodically), with
-// validation on (the fixture fails the test on any message), host memory (RSS from /proc/self/statm) and
-// GPU memory (the allocator's totalBytes) asserted flat after warm-up. And resize storms.
+// validation on (the fixture fails the test on any message), host memory (anonymous RSS, /proc/self/status) and
+// GPU memory (the allocator's totalBytes) asserted flat after warm-up. And resize storms. "RSS" below is
+// the anonymous part (see anonymousResidentBytes).
 //
 // Frame counts, honestly: the issue asks for 10,000 frames with a resize every 500. On lavapipe with the
 // validation layer that takes several minutes on a 2-core CI machine (measured: see the report printed by
 // the test), too long for every `make test`. So by default the test renders 1,000 frames and resizes every
 // 100 (ten resizes, more churn per frame than the issue's); SALAMANDER_LONG_RUN=1 runs the issue's 10,000
 // frames with a resize every 500 (2026-12-12, commit of this line's parent, lavapipe on the 2-core machine:
-// 626 s, 62.6 ms a frame; RSS between 246.7 and 248.3 MiB at all 17 checkpoints, GPU memory 128.00 MiB in
+// 626 s, 62.6 ms a frame; total RSS (then measured) between 246.7 and 248.3 MiB at all 17 checkpoints, GPU memory 128.00 MiB in
 // 32 allocations at every one: passed). The resolution is tiny (32x32, 256-texel shadow cascades) because the
 // point is resource churn, not pixels.
 //
@@ -60,12 +61,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Resident set size of this process in bytes.
-std::uint64_t residentBytes() {
-  std::ifstream statm("/proc/self/statm");
-  std::uint64_t totalPages = 0;
-  std::uint64_t residentPages = 0;
-  statm >> totalPages >> residentPages;
-  return residentPages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+// Resident anonymous memory (RssAnon in /proc/self/status): the heap and every private mapping, where
+// a leak shows. Not the file-backed part of RSS (the mapped code of libLLVM, the driver, ...): the kernel
+// drops cold file pages whenever it likes and the process faults them back in as it runs on, which moves
+// the total RSS by tens of MiB with no leak (CI machines page out anything idle for a minute: DAMON's
+// pageout scheme, /sys/kernel/mm/damon; seen as a first checkpoint 30 MiB below the rest).
+std::uint64_t anonymousResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("RssAnon:", 0) == 0) return std::stoull(line.substr(8)) * 1024;  // "RssAnon:  1234 kB"
+  }
+  ADD_FAILURE() << "no RssAnon in /proc/self/status";
+  return 0;
 }
 
 double mebibytes(std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
@@ -155,7 +162,7 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
       render_.session->statistics().clear();
       if (resize >= warmupResizes * 2) {
         const std::uint64_t gpu = gpuBytes();
-        checkpoints.push_back({frame, extent, residentBytes(), gpu, context().allocator().report().allocationCount});
+        checkpoints.push_back({frame, extent, anonymousResidentBytes(), gpu, context().allocator().report().allocationCount});
       }
     }
   }
@@ -163,7 +170,7 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
   std::printf("%u frames (resize every %u) in %.1f s: %.2f ms a frame\n", frames, resizeEvery, seconds,
               seconds * 1000.0 / frames);
   for (const Checkpoint& checkpoint : checkpoints) {
-    std::printf("  frame %5u at %ux%u: RSS %.2f MiB, GPU %.2f MiB in %u allocations\n", checkpoint.frame,
+    std::printf("  frame %5u at %ux%u: anonymous RSS %.2f MiB, GPU %.2f MiB in %u allocations\n", checkpoint.frame,
                 checkpoint.extent.width, checkpoint.extent.height, mebibytes(checkpoint.resident),
                 mebibytes(checkpoint.gpu), checkpoint.allocations);
   }
@@ -216,10 +223,10 @@ TEST_F(LongRunTest, DISABLED_ComputeLightingHostMemoryOnLavapipe) {
   renderer::RenderSettings settings;
   settings.lighting = renderer::LightingPath::Compute;
   (void)render_.session->render(50, base_, settings);
-  const std::uint64_t before = residentBytes();
+  const std::uint64_t before = anonymousResidentBytes();
   (void)render_.session->render(200, base_, settings);
   render_.session->statistics().clear();
-  const std::int64_t growth = static_cast<std::int64_t>(residentBytes()) - static_cast<std::int64_t>(before);
+  const std::int64_t growth = static_cast<std::int64_t>(anonymousResidentBytes()) - static_cast<std::int64_t>(before);
   std::printf("compute lighting: RSS grew %.1f MiB over 200 frames\n", static_cast<double>(growth) / (1 << 20));
   EXPECT_LT(growth, std::int64_t{512} << 10);
 }
