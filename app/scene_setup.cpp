@@ -17,7 +17,8 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 
 Result<scene::CpuScene> loadCpuScene(const Options& options) {
   if (options.scenePath.empty()) return scene::makeDefaultScene();
-  return scene::loadGltf(options.scenePath);
+  // Only uploaded: cached textures may stay on disk until the uploader reads them (GltfLoadOptions).
+  return scene::loadGltf(options.scenePath, {.keepCachedPixelsOnDisk = true});
 }
 
 Result<scene::HdrImage> loadPanorama(const Options& options) {

@@ -115,18 +115,27 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
 
 Status Uploader::uploadImage(const Image& destination, std::span<const std::uint8_t> levelZero,
                              std::span<const std::uint8_t> laterLevels) {
+  return uploadImage(destination, levelZero.size(), laterLevels.size(), [&](std::span<std::uint8_t> staging) {
+    std::memcpy(staging.data(), levelZero.data(), levelZero.size());
+    if (!laterLevels.empty()) std::memcpy(staging.data() + levelZero.size(), laterLevels.data(), laterLevels.size());
+    return success();
+  });
+}
+
+Status Uploader::uploadImage(const Image& destination, std::uint64_t levelZeroBytes, std::uint64_t laterLevelsBytes,
+                             const StagingFill& fill) {
   const VkImageSubresourceRange all = destination.fullRange();
   const std::uint32_t mips = destination.mipLevels();
   const std::uint32_t layers = destination.layers();
   const VkExtent2D extent = destination.extent();
   const std::uint64_t texels = std::uint64_t{extent.width} * extent.height * layers;
-  SALAMANDER_CHECK(texels > 0 && !levelZero.empty() && levelZero.size() % texels == 0,
+  SALAMANDER_CHECK(texels > 0 && levelZeroBytes > 0 && levelZeroBytes % texels == 0,
                    "mip 0 does not match the image's size");
-  const std::uint64_t texelBytes = levelZero.size() / texels;
+  const std::uint64_t texelBytes = levelZeroBytes / texels;
   // One region a level given; the levels follow each other in staging as they do in the two spans.
   std::vector<VkBufferImageCopy> regions;
   std::uint64_t levelOffset = 0;
-  for (std::uint32_t mip = 0; mip < mips && levelOffset < levelZero.size() + laterLevels.size(); ++mip) {
+  for (std::uint32_t mip = 0; mip < mips && levelOffset < levelZeroBytes + laterLevelsBytes; ++mip) {
     const std::uint32_t width = std::max(1u, extent.width >> mip);
     const std::uint32_t height = std::max(1u, extent.height >> mip);
     regions.push_back({
@@ -136,16 +145,13 @@ Status Uploader::uploadImage(const Image& destination, std::span<const std::uint
     });
     levelOffset += std::uint64_t{width} * height * layers * texelBytes;
   }
-  SALAMANDER_CHECK(levelOffset == levelZero.size() + laterLevels.size(),
+  SALAMANDER_CHECK(levelOffset == levelZeroBytes + laterLevelsBytes,
                    "the mip levels given do not end at a level's end");
 
   const Buffer* staging = nullptr;
   auto offset = reserve(levelOffset, 16, &staging);
   if (!offset) return offset.error();
-  std::memcpy(staging->mapped() + *offset, levelZero.data(), levelZero.size());
-  if (!laterLevels.empty()) {
-    std::memcpy(staging->mapped() + *offset + levelZero.size(), laterLevels.data(), laterLevels.size());
-  }
+  SALAMANDER_TRY(fill({staging->mapped() + *offset, static_cast<std::size_t>(levelOffset)}));
   staging->flush(*offset, levelOffset);
   for (VkBufferImageCopy& region : regions) region.bufferOffset += *offset;
   VkCommandBuffer commandBuffer = commands();

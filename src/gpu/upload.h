@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -33,6 +34,12 @@ class Uploader {
   // caller to fill (the IBL bake blits its panorama's). `laterLevels` must end at a level's end.
   Status uploadImage(const Image& destination, std::span<const std::uint8_t> levelZero,
                      std::span<const std::uint8_t> laterLevels = {});
+  // The same for levels the caller writes straight into staging memory (read from a file, say): `fill` gets
+  // the levelZeroBytes + laterLevelsBytes bytes of staging the two spans above would be copied to, and
+  // must write all of them. An error from it is returned with nothing recorded.
+  using StagingFill = std::function<Status(std::span<std::uint8_t> staging)>;
+  Status uploadImage(const Image& destination, std::uint64_t levelZeroBytes, std::uint64_t laterLevelsBytes,
+                     const StagingFill& fill);
   // Mip 0 only: the form the IBL panorama's upload calls (src/passes/ibl_bake/environment.cpp). Mip
   // generation has left the uploader, so generateMips must be false.
   Status uploadImage(const Image& destination, std::span<const std::uint8_t> levelZero, bool generateMips);

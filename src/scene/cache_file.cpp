@@ -15,6 +15,14 @@ FileDescriptor::~FileDescriptor() {
   if (descriptor_ >= 0) ::close(descriptor_);
 }
 
+FileDescriptor& FileDescriptor::operator=(FileDescriptor&& other) noexcept {
+  if (this != &other) {
+    if (descriptor_ >= 0) ::close(descriptor_);
+    descriptor_ = std::exchange(other.descriptor_, -1);
+  }
+  return *this;
+}
+
 bool FileDescriptor::close() {
   const int descriptor = descriptor_;
   descriptor_ = -1;
@@ -28,6 +36,19 @@ bool readExactly(int descriptor, void* destination, std::size_t size) {
     if (count < 0 && errno == EINTR) continue;
     if (count <= 0) return false;
     bytes += count;
+    size -= static_cast<std::size_t>(count);
+  }
+  return true;
+}
+
+bool readExactlyAt(int descriptor, std::uint64_t offset, void* destination, std::size_t size) {
+  auto* bytes = static_cast<std::uint8_t*>(destination);
+  while (size > 0) {
+    const ssize_t count = ::pread(descriptor, bytes, size, static_cast<off_t>(offset));
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) return false;
+    bytes += count;
+    offset += static_cast<std::uint64_t>(count);
     size -= static_cast<std::size_t>(count);
   }
   return true;

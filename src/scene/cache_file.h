@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <utility>
 
 namespace salamander::scene::cache_file {
 
@@ -26,11 +27,13 @@ T get(const std::uint8_t* bytes, std::size_t offset) {
   return value;
 }
 
-// Closes the descriptor on every return path.
+// Closes the descriptor on every return path. Move-only: one owner per open file.
 class FileDescriptor {
  public:
   explicit FileDescriptor(int descriptor) : descriptor_(descriptor) {}
   ~FileDescriptor();
+  FileDescriptor(FileDescriptor&& other) noexcept : descriptor_(std::exchange(other.descriptor_, -1)) {}
+  FileDescriptor& operator=(FileDescriptor&& other) noexcept;
   FileDescriptor(const FileDescriptor&) = delete;
   FileDescriptor& operator=(const FileDescriptor&) = delete;
   [[nodiscard]] int get() const { return descriptor_; }
@@ -43,6 +46,8 @@ class FileDescriptor {
 
 // Reads exactly `size` bytes; false on an error or a short file.
 bool readExactly(int descriptor, void* destination, std::size_t size);
+// The same at `offset`, leaving the file position alone (pread): safe from several threads at once.
+bool readExactlyAt(int descriptor, std::uint64_t offset, void* destination, std::size_t size);
 bool writeExactly(int descriptor, const void* source, std::size_t size);
 std::string systemMessage(int error);
 

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "scene/mip_chain.h"
+#include "scene/texture_cache.h"
 
 namespace salamander::scene {
 namespace {
@@ -134,6 +135,15 @@ bool validateScene(const CpuScene& scene, std::string* problem) {
   }
   for (std::size_t index = 0; index < scene.images.size(); ++index) {
     const Image& image = scene.images[index];
+    if (image.cachedPixels) {
+      if (image.cachedPixels->width() != image.width || image.cachedPixels->height() != image.height ||
+          !image.rgba8.empty() || !image.mipChains[0].empty() || !image.mipChains[1].empty()) {
+        return fail(problem, fmt::format("image {}: {}x{} with pixels both in memory and in a {}x{} cache entry",
+                                         index, image.width, image.height, image.cachedPixels->width(),
+                                         image.cachedPixels->height()));
+      }
+      continue;
+    }
     if (std::uint64_t{image.width} * image.height * 4 != image.rgba8.size()) {
       return fail(problem, fmt::format("image {}: {}x{} does not match its {} bytes", index, image.width,
                                        image.height, image.rgba8.size()));

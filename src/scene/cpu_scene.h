@@ -2,11 +2,13 @@
 // upload. This module never includes Vulkan. Invariants (established by every producer, checked by
 // validateScene): every index is < the primitive's vertexCount; every material/texture/image/sampler
 // index is -1 or in range; positions, lights and transforms are finite; instances are flattened in world space;
-// an image's mip chains are empty or of its chain's size.
+// an image's mip chains are empty or of its chain's size; an image's pixels are in memory (rgba8 of its
+// size) or on disk (cachedPixels of its size, rgba8 and mipChains empty), never both.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,8 +49,14 @@ constexpr ColorSpaces colorSpaceBit(ColorSpace space) {
 }
 inline constexpr ColorSpaces kAllColorSpaces = 0b11;
 
+class CachedPixels;  // scene/texture_cache.h
+
 // A decoded image, always RGBA8. Whether it is sRGB or linear depends on the material slot that uses it
 // (materialTextureSlots); the uploader picks the Vulkan format from that usage.
+// Its pixels are in memory (rgba8, mipChains), or, for a texture cache hit the loader was asked to leave
+// on disk (GltfLoadOptions::keepCachedPixelsOnDisk), in that verified cache entry (cachedPixels; rgba8
+// and mipChains are then empty): the uploader reads them from there straight into staging memory, and
+// CachedPixels::load brings them into memory for anyone else.
 struct Image {
   std::string name;  // file name or "image N"
   std::uint32_t width = 0;
@@ -61,6 +69,7 @@ struct Image {
   // checks them against it.
   std::array<std::vector<std::uint8_t>, kColorSpaceCount> mipChains;
   bool isFallback = false;  // true when the file was missing/undecodable and a checker was substituted
+  std::shared_ptr<const CachedPixels> cachedPixels;  // set only while the pixels are on disk (see above)
 
   [[nodiscard]] std::vector<std::uint8_t>& mipChain(ColorSpace space) {
     return mipChains[static_cast<std::size_t>(space)];

@@ -192,6 +192,8 @@ struct CacheOutcome {
 
 struct ImageDecoder::State {
   const TextureCache* cache = nullptr;
+  TextureCacheRead cacheRead = TextureCacheRead::IntoMemory;
+  std::atomic<std::size_t> keptOnDisk{0};  // hits read with KeepOnDisk so far
   std::vector<EncodedImage> encoded;
   std::vector<std::optional<Image>> decoded;
   std::vector<std::string> problems;
@@ -212,7 +214,9 @@ struct ImageDecoder::State {
       try {
         decoded[index] = decodeThroughCache(index);
         // Where decodeThroughCache did not (no cache or no key); a hit brings its chains, a miss made them.
-        if (decoded[index]) generateMipChains(*decoded[index], encoded[index].colorSpaces);
+        if (decoded[index] && !decoded[index]->cachedPixels) {
+          generateMipChains(*decoded[index], encoded[index].colorSpaces);
+        }
       } catch (const std::exception& exception) {  // e.g. std::bad_alloc for a huge image
         decoded[index].reset();
         problems[index] = fmt::format("decoding failed ({})", exception.what());
@@ -234,7 +238,11 @@ struct ImageDecoder::State {
     key->colorSpaces = image.colorSpaces;
     CacheOutcome& outcome = cacheOutcomes[index];
     Image cached;
-    const TextureCacheLookup lookup = cache->read(*key, cached, &outcome.corruptProblem);
+    TextureCacheRead mode = cacheRead;
+    if (mode == TextureCacheRead::KeepOnDisk && keptOnDisk.fetch_add(1) >= kMaximumEntriesKeptOnDisk) {
+      mode = TextureCacheRead::IntoMemory;  // (a miss also counts: the limit only has to hold, not be reached)
+    }
+    const TextureCacheLookup lookup = cache->read(*key, cached, &outcome.corruptProblem, mode);
     if (lookup == TextureCacheLookup::Hit) {
       cached.name = image.name;
       image.bytes = {};
@@ -260,10 +268,12 @@ struct ImageDecoder::State {
   }
 };
 
-ImageDecoder::ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache)
+ImageDecoder::ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache,
+                           TextureCacheRead cacheRead)
     : state_(std::make_unique<State>()) {
   State& state = *state_;
   state.cache = cache;
+  state.cacheRead = cacheRead;
   state.encoded = std::move(images);
   state.decoded.resize(state.encoded.size());
   state.problems.resize(state.encoded.size());

@@ -195,7 +195,10 @@ struct TextureCacheStatistics {
 // what it decoded with its chains; the cache never changes the pixels, only how fast they arrive.
 class ImageDecoder {
  public:
-  ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache = nullptr);
+  // `cacheRead`: where a hit's pixels go (TextureCacheRead::KeepOnDisk for at most
+  // kMaximumEntriesKeptOnDisk images, the rest IntoMemory).
+  ImageDecoder(std::vector<EncodedImage> images, unsigned threadCount, const TextureCache* cache = nullptr,
+               TextureCacheRead cacheRead = TextureCacheRead::IntoMemory);
   ~ImageDecoder();
   ImageDecoder(const ImageDecoder&) = delete;
   ImageDecoder& operator=(const ImageDecoder&) = delete;

@@ -254,7 +254,8 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   for (std::size_t index = 0; index < encodedImages.size(); ++index) {
     encodedImages[index].colorSpaces = colorSpaces[index];
   }
-  ImageDecoder decoder(std::move(encodedImages), threads, textureCache ? &*textureCache : nullptr);
+  ImageDecoder decoder(std::move(encodedImages), threads, textureCache ? &*textureCache : nullptr,
+                       options.keepCachedPixelsOnDisk ? TextureCacheRead::KeepOnDisk : TextureCacheRead::IntoMemory);
 
   const Clock::time_point processStart = Clock::now();
   std::optional<GeometryCache> geometryCache;

@@ -18,6 +18,11 @@ struct GltfLoadOptions {
   // second load of the same scene skips image decoding. The pixels are the same either way.
   bool useTextureCache = true;
   std::filesystem::path textureCacheDirectory;  // empty: TextureCache::defaultDirectory()
+  // Texture cache hits keep their pixels on disk (Image::cachedPixels, verified) for the uploader to read
+  // straight into staging memory, instead of in Image::rgba8 and mipChains. For a caller that only uploads
+  // the scene (the app): it makes a cached load several times faster and the CpuScene hundreds of MiB
+  // smaller. Hits past kMaximumEntriesKeptOnDisk (each holds an open file) come into memory as usual.
+  bool keepCachedPixelsOnDisk = false;
   // The processed meshes (vertices with generated normals and tangents, indices, primitives) are looked up
   // in and stored to the geometry cache (scene/geometry_cache.h). The result is the same either way.
   bool useGeometryCache = true;

@@ -172,6 +172,64 @@ void prepareForFilling(void* data, std::size_t size) {
 
 }  // namespace
 
+CachedPixels::CachedPixels(FileDescriptor file, std::filesystem::path path, std::uint32_t width, std::uint32_t height,
+                           ColorSpaces colorSpaces, std::uint64_t levelZeroOffset)
+    : file_(std::move(file)),
+      path_(std::move(path)),
+      width_(width),
+      height_(height),
+      colorSpaces_(colorSpaces),
+      levelZeroOffset_(levelZeroOffset) {}
+
+std::uint64_t CachedPixels::levelsBytes() const {
+  return std::uint64_t{width_} * height_ * 4 + mipChainBytes(width_, height_);
+}
+
+bool CachedPixels::readLevels(ColorSpace space, std::span<std::uint8_t> destination, std::string& problem) const {
+  const std::uint64_t levelZeroBytes = std::uint64_t{width_} * height_ * 4;
+  const std::uint64_t chainBytes = mipChainBytes(width_, height_);
+  if (!holds(space) || destination.size() != levelZeroBytes + chainBytes) {
+    problem = fmt::format("texture cache entry {}: no {} chain of {} bytes to read", path_.string(),
+                          space == ColorSpace::Srgb ? "sRGB" : "linear", destination.size());
+    return false;
+  }
+  // The entry's chains follow level 0 in ColorSpace order (see the layout above).
+  std::uint64_t chainOffset = levelZeroOffset_ + levelZeroBytes;
+  if (space == ColorSpace::Linear && holds(ColorSpace::Srgb)) chainOffset += chainBytes;
+  errno = 0;  // a short file leaves it alone
+  if (!cache_file::readExactlyAt(file_.get(), levelZeroOffset_, destination.data(), levelZeroBytes) ||
+      !cache_file::readExactlyAt(file_.get(), chainOffset, destination.data() + levelZeroBytes, chainBytes)) {
+    problem = fmt::format("texture cache entry {} cannot be read any more ({})", path_.string(),
+                          errno != 0 ? systemMessage(errno) : "it is shorter than when it was verified");
+    return false;
+  }
+  return true;
+}
+
+bool CachedPixels::load(Image& image, std::string& problem) const {
+  Image loaded;
+  loaded.name = image.name;
+  loaded.width = width_;
+  loaded.height = height_;
+  std::vector<std::uint8_t> levels(static_cast<std::size_t>(levelsBytes()));
+  const std::size_t levelZeroBytes = std::size_t{width_} * height_ * 4;
+  for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
+    if (!holds(space)) continue;
+    if (!readLevels(space, levels, problem)) return false;
+    loaded.rgba8.assign(levels.begin(), levels.begin() + static_cast<std::ptrdiff_t>(levelZeroBytes));
+    loaded.mipChain(space).assign(levels.begin() + static_cast<std::ptrdiff_t>(levelZeroBytes), levels.end());
+  }
+  if (colorSpaces_ == 0) {  // level 0 alone
+    loaded.rgba8.resize(levelZeroBytes);
+    if (!cache_file::readExactlyAt(file_.get(), levelZeroOffset_, loaded.rgba8.data(), levelZeroBytes)) {
+      problem = fmt::format("texture cache entry {} cannot be read any more", path_.string());
+      return false;
+    }
+  }
+  image = std::move(loaded);
+  return true;
+}
+
 std::uint64_t textureCacheChecksum(std::span<const std::uint8_t> bytes) {
   StreamingChecksum checksum;
   checksum.update(bytes.data(), bytes.size());
@@ -224,7 +282,8 @@ std::filesystem::path TextureCache::entryPath(const std::string& identity) const
   return directory_ / fmt::format("{:016x}{}", textureCacheChecksum({bytes, identity.size()}), kEntryExtension);
 }
 
-TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, std::string* problem) const {
+TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, std::string* problem,
+                                      TextureCacheRead mode) const {
   auto corrupt = [problem](std::string why) {
     if (problem != nullptr) *problem = std::move(why);
     return TextureCacheLookup::Corrupt;
@@ -277,10 +336,30 @@ TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, 
     return corrupt(fmt::format("{} bytes where a {}x{} entry with colour spaces {:#x} has {}", fileBytes, header.width,
                                header.height, header.colorSpaces, expectedBytes));
   }
-  // Read through a small buffer that stays in the CPU cache, checksumming each chunk there and appending
-  // it to capacity reserved up front: the pixels are written once, never zero-filled first.
+  // Read through a small buffer that stays in the CPU cache, checksumming each chunk there and (IntoMemory)
+  // appending it to capacity reserved up front: the pixels are written once, never zero-filled first.
   std::vector<std::uint8_t> chunk(std::min<std::size_t>(kReadChunkBytes, static_cast<std::size_t>(levelZeroBytes)));
   StreamingChecksum checksum;
+  const std::uint64_t levelZeroOffset = kHeaderBytes + header.identityLength;
+  if (mode == TextureCacheRead::KeepOnDisk) {
+    for (std::uint64_t remaining = fileBytes - levelZeroOffset; remaining > 0;) {
+      const std::size_t size = static_cast<std::size_t>(std::min<std::uint64_t>(remaining, chunk.size()));
+      if (!readExactly(file.get(), chunk.data(), size)) return corrupt("truncated while reading");
+      checksum.update(chunk.data(), size);
+      remaining -= size;
+    }
+    if (checksum.finish() != header.pixelChecksum) return corrupt("pixel checksum mismatch");
+    (void)::futimens(file.get(), nullptr);  // as below
+    image.width = header.width;
+    image.height = header.height;
+    image.rgba8 = {};
+    image.mipChains = {};
+    image.isFallback = false;
+    image.cachedPixels = std::make_shared<const CachedPixels>(std::move(file), path, header.width, header.height,
+                                                              static_cast<ColorSpaces>(header.colorSpaces),
+                                                              levelZeroOffset);
+    return TextureCacheLookup::Hit;
+  }
   auto readLevels = [&](std::vector<std::uint8_t>& pixels, std::uint64_t bytes) {
     pixels.reserve(static_cast<std::size_t>(bytes));
     prepareForFilling(pixels.data(), pixels.capacity());
@@ -310,6 +389,7 @@ TextureCacheLookup TextureCache::read(const TextureCacheKey& key, Image& image, 
   image.rgba8 = std::move(levelZero);
   image.mipChains = std::move(chains);
   image.isFallback = false;
+  image.cachedPixels.reset();
   return TextureCacheLookup::Hit;
 }
 

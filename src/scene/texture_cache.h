@@ -21,6 +21,9 @@
 //
 // Concurrency: entries are written to a temporary file and renamed into place, so several processes (or
 // the decoder's worker threads) may share a cache directory; a reader sees a whole old or new entry.
+//
+// A hit's pixels come into memory (TextureCacheRead::IntoMemory) or stay in the entry, verified, for the
+// uploader to read straight into staging (KeepOnDisk, CachedPixels below; what the app asks for).
 #pragma once
 
 #include <cstdint>
@@ -29,6 +32,7 @@
 #include <span>
 #include <string>
 
+#include "scene/cache_file.h"
 #include "scene/cpu_scene.h"
 
 namespace salamander::scene {
@@ -68,6 +72,52 @@ TextureCacheKey textureCacheKeyForBytes(std::string identity, std::span<const st
 // multiply-rotate lanes over 8-byte words.
 std::uint64_t textureCacheChecksum(std::span<const std::uint8_t> bytes);
 
+// The pixels of a verified texture cache entry, left on disk for the uploader to read straight into its
+// staging memory (TextureCacheRead::KeepOnDisk). Why: a cached load spent more time filling fresh process
+// memory with the entries' pixels (the kernel zeroing every new page, then the copy) than reading them,
+// and the uploader copied them once more into staging (docs/PERF.md, "Scene load").
+// Invariant: the entry's file stays open for this object's life. Entries are replaced by rename and never
+// written in place, so the bytes read here are the bytes TextureCache::read verified, even if the entry is
+// replaced or trimmed meanwhile. Reads use pread: several threads may read one object at once.
+class CachedPixels {
+ public:
+  CachedPixels(cache_file::FileDescriptor file, std::filesystem::path path, std::uint32_t width,
+               std::uint32_t height, ColorSpaces colorSpaces, std::uint64_t levelZeroOffset);
+
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  [[nodiscard]] std::uint32_t width() const { return width_; }
+  [[nodiscard]] std::uint32_t height() const { return height_; }
+  [[nodiscard]] ColorSpaces colorSpaces() const { return colorSpaces_; }  // the chains the entry holds
+  [[nodiscard]] bool holds(ColorSpace space) const { return (colorSpaces_ & colorSpaceBit(space)) != 0; }
+  // Level 0 followed by one chain: what one GPU texture of the image is made from.
+  [[nodiscard]] std::uint64_t levelsBytes() const;
+
+  // Reads level 0 and then the chain of `space` (which the entry must hold) into `destination`, exactly
+  // levelsBytes() long. False with `problem` (naming the entry) on an I/O error, e.g. a file shortened
+  // in place by someone else since it was verified; `destination` is then partly written.
+  bool readLevels(ColorSpace space, std::span<std::uint8_t> destination, std::string& problem) const;
+  // Level 0 and every chain the entry holds into `image` (pixels in memory, cachedPixels reset), for
+  // callers that need the pixels themselves. False with `problem` as above; `image` is then unchanged.
+  bool load(Image& image, std::string& problem) const;
+
+ private:
+  cache_file::FileDescriptor file_;
+  std::filesystem::path path_;
+  std::uint32_t width_;
+  std::uint32_t height_;
+  ColorSpaces colorSpaces_;
+  std::uint64_t levelZeroOffset_;
+};
+
+// At most this many CachedPixels of one load (each an open file; the usual limit is 1024 per process).
+inline constexpr std::size_t kMaximumEntriesKeptOnDisk = 256;
+
+// What TextureCache::read does with the pixels of a hit.
+enum class TextureCacheRead {
+  IntoMemory,  // Image::rgba8 and mipChains
+  KeepOnDisk,  // Image::cachedPixels, after checksumming every byte (the entry's file stays open)
+};
+
 enum class TextureCacheLookup {
   Hit,      // `image` filled with the cached pixels
   Miss,     // no entry
@@ -86,9 +136,11 @@ class TextureCache {
   [[nodiscard]] std::filesystem::path entryPath(const std::string& identity) const;
 
   // Looks `key` up. On Hit, `image` gets width, height, pixels and the entry's mip chains (those of
-  // key.colorSpaces, and any other the entry holds; its name is left alone). On Corrupt, `problem` (if
-  // given) says what was wrong. Safe on any file content.
-  TextureCacheLookup read(const TextureCacheKey& key, Image& image, std::string* problem = nullptr) const;
+  // key.colorSpaces, and any other the entry holds; its name is left alone): in memory, or with KeepOnDisk
+  // as Image::cachedPixels, checked the same way. On Corrupt, `problem` (if given) says what was wrong.
+  // Safe on any file content.
+  TextureCacheLookup read(const TextureCacheKey& key, Image& image, std::string* problem = nullptr,
+                          TextureCacheRead mode = TextureCacheRead::IntoMemory) const;
 
   // Stores `image` (RGBA8, non-empty, with the mip chains of key.colorSpaces) under `key`, replacing any
   // entry. Returns false with `problem` set when the directory or file cannot be written; the cache is an

@@ -1,12 +1,14 @@
 #include "upload/gpu_scene.h"
 
 #include <chrono>
+#include <cstring>
 #include <map>
 
 #include "core/check.h"
 #include "core/log.h"
 #include "gpu/upload.h"
 #include "scene/mip_chain.h"
+#include "scene/texture_cache.h"
 #include "shared/bindings.h"
 
 namespace salamander::upload {
@@ -95,12 +97,13 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
   // copied from the CPU (mips 1.. from scene::Image::mipChains; nothing is generated on the device).
   const std::uint8_t white[4] = {255, 255, 255, 255};
   const std::uint8_t flatNormal[4] = {128, 128, 255, 255};
-  auto createTexture = [&](std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> levelZero,
-                           std::span<const std::uint8_t> laterLevels, bool srgb,
-                           const std::string& name) -> Result<std::uint32_t> {
+  // Level 0 and the chain come from `fill`, which writes them straight into staging memory.
+  auto createTextureFrom = [&](std::uint32_t width, std::uint32_t height, std::uint64_t laterLevelsBytes,
+                               const gpu::Uploader::StagingFill& fill, bool srgb,
+                               const std::string& name) -> Result<std::uint32_t> {
     const VkExtent2D extent{width, height};
     SALAMANDER_CHECK(gpu::mipCountFor(extent) == scene::mipLevelCount(width, height) &&
-                         laterLevels.size() == scene::mipChainBytes(width, height),
+                         laterLevelsBytes == scene::mipChainBytes(width, height),
                      "a texture's mip chain does not match its size");
     auto image = gpu::Image::create(context, {.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
                                               .extent = extent,
@@ -109,9 +112,19 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
                                               .category = gpu::MemoryCategory::Textures,
                                               .name = name});
     if (!image) return image.error();
-    SALAMANDER_TRY(uploader.uploadImage(*image, levelZero, laterLevels));
+    SALAMANDER_TRY(uploader.uploadImage(*image, std::uint64_t{width} * height * 4, laterLevelsBytes, fill));
     gpuScene.textures.push_back(std::move(image).value());
     return static_cast<std::uint32_t>(gpuScene.textures.size() - 1);
+  };
+  auto createTexture = [&](std::uint32_t width, std::uint32_t height, std::span<const std::uint8_t> levelZero,
+                           std::span<const std::uint8_t> laterLevels, bool srgb,
+                           const std::string& name) -> Result<std::uint32_t> {
+    SALAMANDER_CHECK(levelZero.size() == std::uint64_t{width} * height * 4, "a texture's level 0 does not match its size");
+    return createTextureFrom(width, height, laterLevels.size(), [&](std::span<std::uint8_t> staging) {
+      std::memcpy(staging.data(), levelZero.data(), levelZero.size());
+      if (!laterLevels.empty()) std::memcpy(staging.data() + levelZero.size(), laterLevels.data(), laterLevels.size());
+      return success();
+    }, srgb, name);
   };
   auto whiteSrgb = createTexture(1, 1, white, {}, true, "default white (sRGB)");
   if (!whiteSrgb) return whiteSrgb.error();
@@ -129,17 +142,47 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     if (auto found = imageTextures.find(key); found != imageTextures.end()) {
       return std::pair<std::uint32_t, int>{found->second, texture.sampler};
     }
-    const scene::Image& image = cpu.images.at(static_cast<std::size_t>(texture.image));
+    const scene::Image* image = &cpu.images.at(static_cast<std::size_t>(texture.image));
+    const scene::ColorSpace colorSpace = srgb ? scene::ColorSpace::Srgb : scene::ColorSpace::Linear;
+    // Pixels left in a texture cache entry go from the file straight into staging (scene/texture_cache.h).
+    // If the entry cannot be read any more (changed in place since it was verified), the texture is the
+    // magenta of a broken image, with a warning: the load goes on, as for an undecodable file.
+    scene::Image loaded;
+    if (image->cachedPixels && image->cachedPixels->holds(colorSpace)) {
+      const scene::CachedPixels& pixels = *image->cachedPixels;
+      auto created = createTextureFrom(image->width, image->height, scene::mipChainBytes(image->width, image->height),
+                                       [&](std::span<std::uint8_t> staging) {
+        std::string problem;
+        if (!pixels.readLevels(colorSpace, staging, problem)) {
+          log::warn("image '{}': {}; the texture shows magenta instead", image->name, problem);
+          for (std::size_t texel = 0; texel + 4 <= staging.size(); texel += 4) {
+            const std::uint8_t magenta[4] = {255, 0, 255, 255};
+            std::memcpy(staging.data() + texel, magenta, 4);
+          }
+        }
+        return success();
+      }, srgb, image->name);
+      if (!created) return created.error();
+      imageTextures[key] = *created;
+      return std::pair<std::uint32_t, int>{*created, texture.sampler};
+    }
+    if (image->cachedPixels) {  // an entry without this colour space's chain: into memory, made below
+      loaded.name = image->name;
+      if (std::string problem; !image->cachedPixels->load(loaded, problem)) {
+        log::warn("image '{}': {}; the texture shows magenta instead", image->name, problem);
+        loaded = scene::Image{.name = image->name, .width = 1, .height = 1, .rgba8 = {255, 0, 255, 255}, .isFallback = true};
+      }
+      image = &loaded;
+    }
     // The glTF loader has made the chain of each colour space its materials sample an image in. An image
     // made elsewhere (tests, other producers) gets it made here, on the CPU, with the same filter.
-    const scene::ColorSpace colorSpace = srgb ? scene::ColorSpace::Srgb : scene::ColorSpace::Linear;
-    std::span<const std::uint8_t> chain = image.mipChain(colorSpace);
+    std::span<const std::uint8_t> chain = image->mipChain(colorSpace);
     std::vector<std::uint8_t> chainMadeHere;
-    if (chain.size() != scene::mipChainBytes(image.width, image.height)) {
-      chainMadeHere = scene::generateMipChain(image.width, image.height, image.rgba8, colorSpace);
+    if (chain.size() != scene::mipChainBytes(image->width, image->height)) {
+      chainMadeHere = scene::generateMipChain(image->width, image->height, image->rgba8, colorSpace);
       chain = chainMadeHere;
     }
-    auto created = createTexture(image.width, image.height, image.rgba8, chain, srgb, image.name);
+    auto created = createTexture(image->width, image->height, image->rgba8, chain, srgb, image->name);
     if (!created) return created.error();
     imageTextures[key] = *created;
     return std::pair<std::uint32_t, int>{*created, texture.sampler};

@@ -168,11 +168,14 @@ TEST(TextureCache, DamagedEntriesAreCorruptNeverACrash) {
   for (const Damage& damage : damages) {
     SCOPED_TRACE(damage.what);
     writeBytes(entry, damage.bytes);
-    Image loaded;
-    std::string problem;
-    EXPECT_EQ(cache.read(key, loaded, &problem), TextureCacheLookup::Corrupt);
-    EXPECT_FALSE(problem.empty());
-    EXPECT_TRUE(loaded.rgba8.empty());
+    for (const TextureCacheRead mode : {TextureCacheRead::IntoMemory, TextureCacheRead::KeepOnDisk}) {
+      Image loaded;
+      std::string problem;
+      EXPECT_EQ(cache.read(key, loaded, &problem, mode), TextureCacheLookup::Corrupt);
+      EXPECT_FALSE(problem.empty());
+      EXPECT_TRUE(loaded.rgba8.empty());
+      EXPECT_FALSE(loaded.cachedPixels) << "a damaged entry must not be kept for the uploader";
+    }
   }
   // A directory where the entry should be cannot be read either; still no crash.
   fs::remove(entry);
@@ -260,10 +263,75 @@ TEST(TextureCache, ADamagedMipLevelIsCorrupt) {
     EXPECT_EQ(problem, "pixel checksum mismatch");
     EXPECT_TRUE(loaded.rgba8.empty());
     EXPECT_TRUE(loaded.mipChain(ColorSpace::Srgb).empty());
+    EXPECT_EQ(cache.read(key, loaded, &problem, TextureCacheRead::KeepOnDisk), TextureCacheLookup::Corrupt);
+    EXPECT_EQ(problem, "pixel checksum mismatch");
+    EXPECT_FALSE(loaded.cachedPixels);
   }
   writeBytes(entry, Bytes(good.begin(), good.end() - 4));
   Image loaded;
   EXPECT_EQ(cache.read(key, loaded), TextureCacheLookup::Corrupt);
+}
+
+// Bytes of level 0 followed by one chain, as CachedPixels::readLevels gives them.
+Bytes levelsOf(const Image& image, ColorSpace space) {
+  Bytes levels = image.rgba8;
+  levels.insert(levels.end(), image.mipChain(space).begin(), image.mipChain(space).end());
+  return levels;
+}
+
+TEST(TextureCache, AHitKeptOnDiskReadsTheVerifiedEntry) {
+  const TextureCache cache(scratchDirectory() / "cache");
+  TextureCacheKey key = keyFor("/a/kept.png");
+  key.colorSpaces = kAllColorSpaces;
+  const Image original = withChains(patternImage(301, 300, 5));  // several read chunks
+  ASSERT_TRUE(cache.write(key, original));
+  Image kept;
+  kept.name = "kept";
+  std::string problem;
+  ASSERT_EQ(cache.read(key, kept, &problem, TextureCacheRead::KeepOnDisk), TextureCacheLookup::Hit) << problem;
+  ASSERT_TRUE(kept.cachedPixels);
+  EXPECT_TRUE(kept.rgba8.empty());
+  EXPECT_TRUE(kept.mipChain(ColorSpace::Srgb).empty());
+  EXPECT_EQ(kept.width, 301u);
+  EXPECT_EQ(kept.height, 300u);
+  EXPECT_EQ(kept.name, "kept");
+  const CachedPixels& pixels = *kept.cachedPixels;
+  EXPECT_EQ(pixels.path(), cache.entryPath(key.identity));
+  EXPECT_EQ(pixels.colorSpaces(), kAllColorSpaces);
+  ASSERT_EQ(pixels.levelsBytes(), original.rgba8.size() + mipChainBytes(301, 300));
+  for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
+    Bytes levels(pixels.levelsBytes());
+    ASSERT_TRUE(pixels.readLevels(space, levels, problem)) << problem;
+    EXPECT_EQ(levels, levelsOf(original, space));
+  }
+  Bytes wrongSize(pixels.levelsBytes() - 1);
+  EXPECT_FALSE(pixels.readLevels(ColorSpace::Srgb, wrongSize, problem));
+
+  // The entry replaced (a newer source) and then deleted (trimmed): the open entry still gives what
+  // was verified, which is what the CpuScene describes.
+  ASSERT_TRUE(cache.write(key, withChains(patternImage(301, 300, 6))));
+  fs::remove(cache.entryPath(key.identity));
+  Bytes levels(pixels.levelsBytes());
+  ASSERT_TRUE(pixels.readLevels(ColorSpace::Linear, levels, problem)) << problem;
+  EXPECT_EQ(levels, levelsOf(original, ColorSpace::Linear));
+  // Into memory, as read() with IntoMemory gives it.
+  Image loaded = kept;
+  ASSERT_TRUE(pixels.load(loaded, problem)) << problem;
+  EXPECT_FALSE(loaded.cachedPixels);
+  EXPECT_EQ(loaded.name, "kept");
+  EXPECT_EQ(loaded.rgba8, original.rgba8);
+  EXPECT_EQ(loaded.mipChains, original.mipChains);
+
+  // An entry shortened in place after it was verified (the one change an open file sees): an error
+  // naming the entry, never a crash; load() leaves the image alone.
+  ASSERT_TRUE(cache.write(key, original));
+  Image shortened;
+  ASSERT_EQ(cache.read(key, shortened, &problem, TextureCacheRead::KeepOnDisk), TextureCacheLookup::Hit);
+  fs::resize_file(cache.entryPath(key.identity), 1000);
+  EXPECT_FALSE(shortened.cachedPixels->readLevels(ColorSpace::Srgb, levels, problem));
+  EXPECT_NE(problem.find(cache.entryPath(key.identity).string()), std::string::npos) << problem;
+  EXPECT_FALSE(shortened.cachedPixels->load(shortened, problem));
+  EXPECT_TRUE(shortened.cachedPixels);
 }
 
 TEST(TextureCache, TrimRemovesTheLeastRecentlyUsedEntries) {
@@ -483,6 +551,35 @@ TEST(TextureCacheLoad, SecondLoadHitsInvalidatesOnChangeAndRepairsDamage) {
   auto bothAgain = loadGltf(directory / "both.gltf", options);
   ASSERT_TRUE(bothAgain.ok()) << bothAgain.error().message;
   EXPECT_EQ(bothAgain->images[0].mipChains, both->images[0].mipChains);
+}
+
+TEST(TextureCacheLoad, HitsKeptOnDiskHoldTheSamePixelsAndPassValidation) {
+  const fs::path directory = scratchDirectory();
+  GltfLoadOptions options{.decodeThreads = 2, .textureCacheDirectory = directory / "cache", .keepCachedPixelsOnDisk = true};
+  const Image first = patternImage(24, 16, 7);
+  writeTexture(directory / "texture.png", first, std::chrono::minutes(60));
+  const fs::path scene = writeScene(directory, quadDocument("texture.png", true));  // sRGB and linear
+
+  auto cold = loadGltf(scene, options);
+  ASSERT_TRUE(cold.ok()) << cold.error().message;
+  EXPECT_FALSE(cold->images[0].cachedPixels) << "a miss decodes into memory";
+  auto kept = loadGltf(scene, options);  // loadGltf runs validateScene on it
+  ASSERT_TRUE(kept.ok()) << kept.error().message;
+  const Image& image = kept->images[0];
+  ASSERT_TRUE(image.cachedPixels);
+  EXPECT_TRUE(image.rgba8.empty());
+  EXPECT_EQ(image.name, cold->images[0].name);
+  EXPECT_EQ(image.cachedPixels->colorSpaces(), kAllColorSpaces);
+  Image loaded = image;
+  std::string problem;
+  ASSERT_TRUE(image.cachedPixels->load(loaded, problem)) << problem;
+  EXPECT_EQ(loaded.rgba8, first.rgba8);
+  EXPECT_EQ(loaded.mipChains, cold->images[0].mipChains);
+  EXPECT_TRUE(validateScene(*kept, &problem)) << problem;
+
+  // Pixels in memory and on disk at once break the CpuScene invariant.
+  kept->images[0].rgba8 = first.rgba8;
+  EXPECT_FALSE(validateScene(*kept, &problem));
 }
 
 TEST(TextureCacheLoad, DisabledFreshAndBrokenSourcesStoreNothing) {
