@@ -5,7 +5,7 @@
 # .gpu/env.sh has been sourced. Every configuration writes OUT_DIR/results/<name>.json (report) and
 # <name>.benchmark.json (Google Benchmark format) and its stdout to <name>.txt; results are packed
 # into OUT_DIR/results.tgz (the device returns at most 8 files) and a summary table is printed last.
-# SET picks a group: main (default), quick, profile, draco, draco-check, visibility. `draco` uses the Draco/WebP Sponza
+# SET picks a group: main (default), quick, profile, draco, draco-check, visibility, decoded. `draco` uses the Draco/WebP Sponza
 # (.gpu/assets/sponza_cd.glb, 4 MB, 512-px textures like Granite's run in ../shared/device/README.md) with
 # BenchCamera's pose given explicitly, for when the decoded Sponza does not fit the 64 MiB carry limit; it
 # also renders one image in each device profile (src/gpu/device_features.h) and compares them.
@@ -73,7 +73,44 @@ visibility_checks() {
   python3 scripts/png_difference.py "$out/results/image-gbuffer-raster.png" "$out/results/image-gbuffer-visibility.png"
 }
 
+# The decoded Sponza (1024-px textures) with the frame's defaults, after a split pack (pack_gpu_bench.sh
+# --split); and the texture cache on this driver: a cold and a cached load render the same image.
+decoded_checks() {
+  if [ -d .gpu-overflow ]; then
+    [ -f .gpu-overflow/sponza_cd.glb ] && mv .gpu-overflow/sponza_cd.glb .gpu/assets/
+    mv .gpu-overflow/* .gpu/assets/Sponza/glTF/ 2>/dev/null
+    rmdir .gpu-overflow
+  fi
+  python3 - "$sponza" <<'PY' || return 1
+import json, os, sys
+scene = sys.argv[1]
+missing = [i["uri"] for i in json.load(open(scene))["images"]
+           if not os.path.exists(os.path.join(os.path.dirname(scene), i["uri"]))]
+print(f"decoded Sponza: {len(missing)} images missing" + (f" (first {missing[0]})" if missing else ""))
+sys.exit(1 if missing else 0)
+PY
+  local cache=$(mktemp -d)
+  for load in cold cached; do
+    SALAMANDER_CACHE_DIR=$cache "$bin" "$sponza" --headless --camera BenchCamera --size 960x540 --frames 2 \
+      --out "$out/results/image-decoded-$load.png" > "$out/results/image-decoded-$load.txt" 2>&1
+    echo "image decoded $load rc=$? $(grep -m1 '^load:' "$out/results/image-decoded-$load.txt")"
+  done
+  cmp "$out/results/image-decoded-cold.png" "$out/results/image-decoded-cached.png" && echo "texture cache: identical images"
+  sponza_run sponza-4k-1024-compute 3840x2160 1024 compute 300
+  run sponza-4k-1024-compute-no-shadow-cache "$sponza" --camera BenchCamera --size 3840x2160 --lights 1024 \
+    --shadow-cache off --frames 200
+  run sponza-4k-1024-compute-raster "$sponza" --camera BenchCamera --size 3840x2160 --lights 1024 \
+    --gbuffer raster --frames 200
+  sponza_run sponza-1080p-1024-compute 1920x1080 1024 compute 300
+  sponza_run sponza-4k-1024-fragment 3840x2160 1024 fragment 8 2
+  # The Draco/WebP Sponza of runs 3-5 as the baseline on this card, when it came along.
+  [ -f .gpu/assets/sponza_cd.glb ] && draco_run draco-4k-1024-compute 3840x2160 1024 compute 300 10
+}
+
 case "$set_name" in
+  decoded)
+    decoded_checks
+    ;;
   visibility)
     visibility_checks
     ;;
