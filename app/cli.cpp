@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -55,6 +56,16 @@ Examples:
   salamander ibl --env studio.hdr --out ibl/
   salamander bench Sponza-bench.gltf --camera BenchCamera --size 3840x2160 --lights 1024 --lighting compute
 )";
+
+// A two-way option: sets `target` to the value of the spelling `value` is and returns true; false (target
+// untouched) when it is neither.
+template <typename T>
+bool parseEither(const std::string& value, std::string_view first, T firstValue, std::string_view second,
+                 T secondValue, T& target) {
+  if (value != first && value != second) return false;
+  target = value == first ? firstValue : secondValue;
+  return true;
+}
 
 }  // namespace
 
@@ -170,27 +181,23 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     options.settings.gammaOutput = true;
     options.settings.sampleViewerBackground = true;
   }
-  if (vsync != "on" && vsync != "off") return fail("--vsync " + vsync + ": expected on or off");
-  options.vsync = vsync == "on";
-  options.lightingGiven = app.count("--lighting") > 0 || (bench->parsed() && bench->count("--lighting") > 0);
-  if (lighting == "fragment") {
-    options.settings.lighting = renderer::LightingPath::Fragment;
-  } else if (lighting == "compute") {
-    options.settings.lighting = renderer::LightingPath::Compute;
-  } else {
+  // Whether the user named an option (on the main command or on bench): defaults differ on lavapipe.
+  auto given = [&](const char* name) { return app.count(name) > 0 || (bench->parsed() && bench->count(name) > 0); };
+  if (!parseEither(vsync, "on", true, "off", false, options.vsync)) return fail("--vsync " + vsync + ": expected on or off");
+  options.lightingGiven = given("--lighting");
+  if (!parseEither(lighting, "fragment", renderer::LightingPath::Fragment, "compute", renderer::LightingPath::Compute,
+                   options.settings.lighting)) {
     return fail("--lighting " + lighting + ": expected fragment or compute");
   }
-  options.gbufferGiven = app.count("--gbuffer") > 0 || (bench->parsed() && bench->count("--gbuffer") > 0);
-  if (gbuffer == "raster") {
-    options.settings.gbuffer = renderer::GBufferPath::Raster;
-  } else if (gbuffer == "visibility") {
-    options.settings.gbuffer = renderer::GBufferPath::Visibility;
-  } else {
+  options.gbufferGiven = given("--gbuffer");
+  if (!parseEither(gbuffer, "raster", renderer::GBufferPath::Raster, "visibility", renderer::GBufferPath::Visibility,
+                   options.settings.gbuffer)) {
     return fail("--gbuffer " + gbuffer + ": expected raster or visibility");
   }
-  options.shadowCacheGiven = app.count("--shadow-cache") > 0 || (bench->parsed() && bench->count("--shadow-cache") > 0);
-  if (shadowCache != "on" && shadowCache != "off") return fail("--shadow-cache " + shadowCache + ": expected on or off");
-  options.settings.shadowCache = shadowCache == "on";
+  options.shadowCacheGiven = given("--shadow-cache");
+  if (!parseEither(shadowCache, "on", true, "off", false, options.settings.shadowCache)) {
+    return fail("--shadow-cache " + shadowCache + ": expected on or off");
+  }
   if (!std::isfinite(options.settings.exposureEv) || std::abs(options.settings.exposureEv) > 30.0f) {
     return fail("--exposure: expected a finite EV within +-30");
   }
