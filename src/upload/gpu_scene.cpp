@@ -65,6 +65,56 @@ std::span<const std::uint8_t> bytesOf(const std::vector<T>& values) {
   return {reinterpret_cast<const std::uint8_t*>(values.data()), values.size() * sizeof(T)};
 }
 
+// The levels of one GPU texture of an image: its size and the uploader's StagingFill writing mip 0 and then
+// the chain of one colour space. Pixels left in a texture cache entry are read from it straight into
+// staging (scene/texture_cache.h); an entry that cannot be read any more (changed in place since it was
+// verified) gives magenta with a warning, as an undecodable file gives a checker: a broken texture never
+// fails a load. Pixels in memory are copied, their chain made here if nobody made it (images from
+// elsewhere than the glTF loader). The fill refers to `image` and `held`, which must outlive the upload.
+struct TextureLevels {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  gpu::Uploader::StagingFill fill;
+};
+
+TextureLevels textureLevels(const scene::Image& image, scene::ColorSpace space, scene::Image& held) {
+  if (image.cachedPixels && image.cachedPixels->holds(space)) {
+    return {image.width, image.height, [&image, space](std::span<std::uint8_t> staging) {
+              std::string problem;
+              if (!image.cachedPixels->readLevels(space, staging, problem)) {
+                log::warn("image '{}': {}; the texture shows magenta instead", image.name, problem);
+                const std::uint8_t magenta[4] = {255, 0, 255, 255};
+                for (std::size_t texel = 0; texel + 4 <= staging.size(); texel += 4) {
+                  std::memcpy(staging.data() + texel, magenta, 4);
+                }
+              }
+              return success();
+            }};
+  }
+  const scene::Image* source = &image;
+  if (image.cachedPixels) {  // an entry without this colour space's chain: into memory, the chain made below
+    held.name = image.name;
+    if (std::string problem; !image.cachedPixels->load(held, problem)) {
+      log::warn("image '{}': {}; the texture shows magenta instead", image.name, problem);
+      held = scene::Image{.name = image.name, .width = 1, .height = 1, .rgba8 = {255, 0, 255, 255}, .isFallback = true};
+    }
+    source = &held;
+  }
+  if (source->mipChain(space).size() != scene::mipChainBytes(source->width, source->height)) {
+    held.mipChain(space) = scene::generateMipChain(source->width, source->height, source->rgba8, space);
+  }
+  const std::span<const std::uint8_t> levelZero = source->rgba8;
+  const std::span<const std::uint8_t> chain =
+      held.mipChain(space).empty() ? std::span<const std::uint8_t>(source->mipChain(space)) : held.mipChain(space);
+  SALAMANDER_CHECK(levelZero.size() == std::uint64_t{source->width} * source->height * 4,
+                   "a texture's level 0 does not match its size");
+  return {source->width, source->height, [levelZero, chain](std::span<std::uint8_t> staging) {
+            std::memcpy(staging.data(), levelZero.data(), levelZero.size());
+            if (!chain.empty()) std::memcpy(staging.data() + levelZero.size(), chain.data(), chain.size());
+            return success();
+          }};
+}
+
 }  // namespace
 
 Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScene& cpu, const UploadOptions& options) {
@@ -142,47 +192,11 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     if (auto found = imageTextures.find(key); found != imageTextures.end()) {
       return std::pair<std::uint32_t, int>{found->second, texture.sampler};
     }
-    const scene::Image* image = &cpu.images.at(static_cast<std::size_t>(texture.image));
-    const scene::ColorSpace colorSpace = srgb ? scene::ColorSpace::Srgb : scene::ColorSpace::Linear;
-    // Pixels left in a texture cache entry go from the file straight into staging (scene/texture_cache.h).
-    // If the entry cannot be read any more (changed in place since it was verified), the texture is the
-    // magenta of a broken image, with a warning: the load goes on, as for an undecodable file.
-    scene::Image loaded;
-    if (image->cachedPixels && image->cachedPixels->holds(colorSpace)) {
-      const scene::CachedPixels& pixels = *image->cachedPixels;
-      auto created = createTextureFrom(image->width, image->height, scene::mipChainBytes(image->width, image->height),
-                                       [&](std::span<std::uint8_t> staging) {
-        std::string problem;
-        if (!pixels.readLevels(colorSpace, staging, problem)) {
-          log::warn("image '{}': {}; the texture shows magenta instead", image->name, problem);
-          for (std::size_t texel = 0; texel + 4 <= staging.size(); texel += 4) {
-            const std::uint8_t magenta[4] = {255, 0, 255, 255};
-            std::memcpy(staging.data() + texel, magenta, 4);
-          }
-        }
-        return success();
-      }, srgb, image->name);
-      if (!created) return created.error();
-      imageTextures[key] = *created;
-      return std::pair<std::uint32_t, int>{*created, texture.sampler};
-    }
-    if (image->cachedPixels) {  // an entry without this colour space's chain: into memory, made below
-      loaded.name = image->name;
-      if (std::string problem; !image->cachedPixels->load(loaded, problem)) {
-        log::warn("image '{}': {}; the texture shows magenta instead", image->name, problem);
-        loaded = scene::Image{.name = image->name, .width = 1, .height = 1, .rgba8 = {255, 0, 255, 255}, .isFallback = true};
-      }
-      image = &loaded;
-    }
-    // The glTF loader has made the chain of each colour space its materials sample an image in. An image
-    // made elsewhere (tests, other producers) gets it made here, on the CPU, with the same filter.
-    std::span<const std::uint8_t> chain = image->mipChain(colorSpace);
-    std::vector<std::uint8_t> chainMadeHere;
-    if (chain.size() != scene::mipChainBytes(image->width, image->height)) {
-      chainMadeHere = scene::generateMipChain(image->width, image->height, image->rgba8, colorSpace);
-      chain = chainMadeHere;
-    }
-    auto created = createTexture(image->width, image->height, image->rgba8, chain, srgb, image->name);
+    const scene::Image& image = cpu.images.at(static_cast<std::size_t>(texture.image));
+    scene::Image held;
+    const TextureLevels levels = textureLevels(image, srgb ? scene::ColorSpace::Srgb : scene::ColorSpace::Linear, held);
+    auto created = createTextureFrom(levels.width, levels.height, scene::mipChainBytes(levels.width, levels.height),
+                                     levels.fill, srgb, image.name);
     if (!created) return created.error();
     imageTextures[key] = *created;
     return std::pair<std::uint32_t, int>{*created, texture.sampler};
