@@ -285,14 +285,17 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   passFrame_.frameSet = slots_[slot].set;
   passFrame_.environmentSet = environmentSet_;
   passFrame_.uniforms = &uniforms_;
-  // Shadows off: the layers are cleared every frame and nothing is cached.
+  // Shadows off: the layers are only cleared (the lighting still binds the map). The all-zero matrix, which
+  // no cascade fit produces, stands for a cleared layer in the cache, so with the cache on the layers are
+  // cleared once and kept while shadows stay off (clearing the four 2048-px layers every frame cost
+  // 1.2 ms at 4K on the H100, docs/PERF.md run 7), and turning shadows on again renders every cascade.
   const bool shadows = (uniforms_.flags & shared::kFlagShadows) != 0;
-  std::array<glm::mat4, shared::kCascadeCount> cascadeMatrices{};
+  std::array<glm::mat4, shared::kCascadeCount> cascadeMatrices;
   for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
-    cascadeMatrices[cascade] = uniforms_.cascadeViewProjection[cascade];
+    cascadeMatrices[cascade] = shadows ? uniforms_.cascadeViewProjection[cascade] : glm::mat4(0.0f);
   }
-  const bool keepShadowMap = shadows && settings.shadowCache && shadowCache_.holdsContents();
-  passFrame_.cascadesToRender = shadowCache_.cascadesToRender(cascadeMatrices, shadows && settings.shadowCache);
+  const bool keepShadowMap = settings.shadowCache && shadowCache_.holdsContents();
+  passFrame_.cascadesToRender = shadowCache_.cascadesToRender(cascadeMatrices, settings.shadowCache);
   targets_.importInto(graph, frameTargets_, keepShadowMap);
   frameTargets_.output = output;
 

@@ -2,7 +2,8 @@
 // matrices did not change renders no cascade, yet shows the same image as one that renders them all; a
 // camera moved by a little keeps every cascade; moving the sun re-renders them; and the cached image at
 // the moved pose matches the full-quality fit (every cascade every frame, single-texel snapping) within
-// a small mean difference (the coarse snap moves texel edges, so shadow edges differ by a few codes).
+// a small mean difference (the coarse snap moves texel edges, so shadow edges differ by a few codes); with
+// shadows off the cleared layers are kept too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -74,6 +75,29 @@ TEST_F(ShadowCacheRenderTest, UnchangedCascadesAreKeptAndLookTheSame) {
   EXPECT_EQ(rendered(), passes::ShadowCache::kAllCascades) << "a moved sun changes every cascade";
   render_.session->render(1, moved, sunMoved);
   EXPECT_EQ(rendered(), 0u);
+}
+
+// Shadows off: the layers are cleared once and kept while shadows stay off, and the image is the one an
+// every-frame clear gives; turning shadows on again renders every cascade and shows the shadows again.
+TEST_F(ShadowCacheRenderTest, ClearedLayersAreKeptWhileShadowsAreOff) {
+  const output::ReadbackImage shadowed = render_.session->render(1, camera_, settings_);
+  renderer::RenderSettings off = settings_;
+  off.shadows = false;
+  render_.session->render(1, camera_, off);
+  EXPECT_EQ(rendered(), passes::ShadowCache::kAllCascades) << "turning shadows off clears every layer once";
+  const output::ReadbackImage kept = render_.session->render(2, camera_, off);
+  EXPECT_EQ(rendered(), 0u) << "cleared layers need no clearing again while shadows stay off";
+  renderer::RenderSettings offUncached = off;
+  offUncached.shadowCache = false;
+  const output::ReadbackImage clearedEveryFrame = render_.session->render(1, camera_, offUncached);
+  EXPECT_EQ(rendered(), passes::ShadowCache::kAllCascades);
+  EXPECT_EQ(meanDifference(kept, clearedEveryFrame), 0.0);
+  EXPECT_GT(meanDifference(kept, shadowed), 0.5) << "the default scene's shadows should show with shadows on";
+
+  render_.session->render(1, camera_, off);  // the cache holds cleared layers again
+  const output::ReadbackImage again = render_.session->render(1, camera_, settings_);
+  EXPECT_EQ(rendered(), passes::ShadowCache::kAllCascades) << "shadows back on must render every cascade";
+  EXPECT_EQ(meanDifference(again, shadowed), 0.0);
 }
 
 }  // namespace
