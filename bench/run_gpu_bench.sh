@@ -76,11 +76,6 @@ visibility_checks() {
 # The decoded Sponza (1024-px textures) with the frame's defaults, after a split pack (pack_gpu_bench.sh
 # --split); and the texture cache on this driver: a cold and a cached load render the same image.
 decoded_checks() {
-  if [ -d .gpu-overflow ]; then
-    [ -f .gpu-overflow/sponza_cd.glb ] && mv .gpu-overflow/sponza_cd.glb .gpu/assets/
-    mv .gpu-overflow/* .gpu/assets/Sponza/glTF/ 2>/dev/null
-    rmdir .gpu-overflow
-  fi
   python3 - "$sponza" <<'PY' || return 1
 import json, os, sys
 scene = sys.argv[1]
@@ -106,6 +101,13 @@ PY
   # The Draco/WebP Sponza of runs 3-5 as the baseline on this card, when it came along.
   [ -f .gpu/assets/sponza_cd.glb ] && draco_run draco-4k-1024-compute 3840x2160 1024 compute 300 10
 }
+
+# A split pack (pack_gpu_bench.sh --split): the second call brought the rest; put it beside the others.
+if [ -d .gpu-overflow ]; then
+  [ -f .gpu-overflow/sponza_cd.glb ] && mv .gpu-overflow/sponza_cd.glb .gpu/assets/
+  mv .gpu-overflow/* .gpu/assets/Sponza/glTF/ 2>/dev/null
+  rmdir .gpu-overflow
+fi
 
 case "$set_name" in
   decoded)

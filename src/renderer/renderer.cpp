@@ -310,7 +310,9 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   lightingPass_.addTo(graph, frameTargets_, passFrame_,
                       settings.lighting == LightingPath::Compute ? passes::LightingPass::Path::Compute
                                                                  : passes::LightingPass::Path::Fragment);
-  skyboxPass_.addTo(graph, frameTargets_, passFrame_);
+  // Compute lighting writes the background itself (lib/background.glsl): 0.62 ms less at 4K where the sky
+  // fills the view (the default scene, docs/PERF.md run 7).
+  if (settings.lighting != LightingPath::Compute) skyboxPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
   // Tone mapping follows the lighting path: compute with compute lighting (where the output allows it).
   tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute);

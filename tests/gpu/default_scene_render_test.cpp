@@ -1,5 +1,6 @@
 // The built-in default scene through the whole pipeline on lavapipe, validation on: the image has the
-// content the scene promises (sky above, lit floor, shadows, spheres), not just "a file exists".
+// content the scene promises (sky above, lit floor, shadows, spheres), not just "a file exists", with
+// either lighting path.
 #include <gtest/gtest.h>
 
 #include "renderer/camera.h"
@@ -21,38 +22,49 @@ TEST_F(DefaultSceneRenderTest, RendersSkyFloorSpheresAndShadows) {
   ASSERT_TRUE(render.session);
   ASSERT_FALSE(scene.cameras.empty());
   const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
-  renderer::RenderSettings settings = linearSettings();
-  const output::ReadbackImage image = render.session->render(3, camera, settings);
-  saveForInspection(image, "default_scene_linear");
-  ASSERT_EQ(image.width, 320u);
+  // Both lighting paths; the compute path writes the background itself, without the skybox pass. Compute
+  // first: a frame's timestamps are read when its slot comes round again, so the statistics of a render
+  // can hold the last frames of the one before it.
+  for (const renderer::LightingPath path : {renderer::LightingPath::Compute, renderer::LightingPath::Fragment}) {
+    const bool compute = path == renderer::LightingPath::Compute;
+    SCOPED_TRACE(compute ? "compute lighting" : "fragment lighting");
+    renderer::RenderSettings settings = linearSettings();
+    settings.lighting = path;
+    render.session->statistics().clear();
+    const output::ReadbackImage image = render.session->render(3, camera, settings);
+    saveForInspection(image, compute ? "default_scene_linear_compute" : "default_scene_linear");
+    ASSERT_EQ(image.width, 320u);
 
-  // Sky at the top-left corner: blue dominates, positive radiance.
-  const glm::vec3 sky = pixelLinear(image, 4, 2);
-  EXPECT_GT(sky.b, sky.r) << "sky should be bluish";
-  EXPECT_GT(luminance(sky), 0.05f);
+    // Sky at the top-left corner: blue dominates, positive radiance.
+    const glm::vec3 sky = pixelLinear(image, 4, 2);
+    EXPECT_GT(sky.b, sky.r) << "sky should be bluish";
+    EXPECT_GT(luminance(sky), 0.05f);
 
-  // Every pixel is finite and non-negative.
-  for (float value : image.rgbaFloat) {
-    ASSERT_TRUE(std::isfinite(value));
-    ASSERT_GE(value, 0.0f);
-  }
-  // The bottom rows are floor: lit, and brighter on average than the darkest (shadowed) floor pixels.
-  float brightest = 0.0f;
-  float darkest = 1e9f;
-  for (std::uint32_t x = 0; x < image.width; x += 2) {
-    const float value = luminance(pixelLinear(image, x, image.height - 4));
-    brightest = std::max(brightest, value);
-    darkest = std::min(darkest, value);
-  }
-  EXPECT_GT(brightest, 0.2f) << "the floor is lit by the sun";
-  EXPECT_LT(darkest, brightest * 0.7f) << "boxes and spheres cast shadows onto the floor";
+    // Every pixel is finite and non-negative.
+    for (float value : image.rgbaFloat) {
+      ASSERT_TRUE(std::isfinite(value));
+      ASSERT_GE(value, 0.0f);
+    }
+    // The bottom rows are floor: lit, and brighter on average than the darkest (shadowed) floor pixels.
+    float brightest = 0.0f;
+    float darkest = 1e9f;
+    for (std::uint32_t x = 0; x < image.width; x += 2) {
+      const float value = luminance(pixelLinear(image, x, image.height - 4));
+      brightest = std::max(brightest, value);
+      darkest = std::min(darkest, value);
+    }
+    EXPECT_GT(brightest, 0.2f) << "the floor is lit by the sun";
+    EXPECT_LT(darkest, brightest * 0.7f) << "boxes and spheres cast shadows onto the floor";
 
-  // The frame recorded every pass with a GPU time.
-  const auto passes = render.session->statistics().passSummaries();
-  std::vector<std::string> names;
-  for (const auto& [name, summary] : passes) names.push_back(name);
-  for (const char* expected : {"shadow cascades", "depth prepass", "gbuffer", "lighting", "skybox", "tonemap"}) {
-    EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << "pass missing: " << expected;
+    // The frame recorded every pass with a GPU time.
+    const auto passes = render.session->statistics().passSummaries();
+    std::vector<std::string> names;
+    for (const auto& [name, summary] : passes) names.push_back(name);
+    for (const char* expected : {"shadow cascades", "depth prepass", "gbuffer", "lighting", "tonemap"}) {
+      EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << "pass missing: " << expected;
+    }
+    EXPECT_EQ(std::find(names.begin(), names.end(), "skybox") != names.end(), !compute)
+        << "the skybox pass runs after fragment lighting only";
   }
 }
 

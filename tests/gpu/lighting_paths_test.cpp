@@ -80,6 +80,37 @@ TEST_F(LightingPathsTest, FragmentAndComputeProduceTheSameImage) {
               difference[1] / pixels, difference[2] / pixels, largest);
 }
 
+// The background: the fragment path's skybox pass and the compute path's own background writes
+// (lib/background.glsl) show the same sky, with the plain view ray and with the Sample Viewer's projection.
+TEST_F(LightingPathsTest, BothPathsShowTheSameBackground) {
+  renderer::CameraState up = camera_;
+  up.target = up.eye + glm::vec3(0.3f, 1.0f, 0.2f);  // mostly sky, some of the scene at the bottom edge
+  auto renderSky = [&](renderer::LightingPath path, bool sampleViewerBackground) {
+    renderer::RenderSettings settings;
+    settings.exposureEv = -2.0f;
+    settings.lighting = path;
+    settings.sampleViewerBackground = sampleViewerBackground;
+    return render_.session->render(2, up, settings);
+  };
+  auto meanDifference = [](const output::ReadbackImage& a, const output::ReadbackImage& b) {
+    double sum = 0.0;
+    for (std::size_t index = 0; index < a.rgba8.size(); ++index) {
+      if (index % 4 != 3) sum += std::abs(int(a.rgba8[index]) - int(b.rgba8[index]));
+    }
+    return sum / (double(a.width) * a.height * 3.0);
+  };
+  for (const bool sampleViewer : {false, true}) {
+    SCOPED_TRACE(sampleViewer ? "Sample Viewer background" : "view-ray background");
+    const output::ReadbackImage fragment = renderSky(renderer::LightingPath::Fragment, sampleViewer);
+    const output::ReadbackImage compute = renderSky(renderer::LightingPath::Compute, sampleViewer);
+    saveForInspection(compute, sampleViewer ? "lighting_paths_sky_sample_viewer" : "lighting_paths_sky");
+    EXPECT_LT(meanDifference(fragment, compute), 0.5) << "mean |fragment - compute| in 1/255";
+  }
+  EXPECT_GT(meanDifference(renderSky(renderer::LightingPath::Compute, false), renderSky(renderer::LightingPath::Compute, true)),
+            0.5)
+      << "the Sample Viewer's projection should move the sky";
+}
+
 TEST_F(LightingPathsTest, LightCountViewShowsPerTileCulling) {
   const std::size_t frameLights = render_.session->renderer().lightCount();
   ASSERT_GE(frameLights, kExtraLights);

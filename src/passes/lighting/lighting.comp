@@ -10,7 +10,9 @@
 //      exactly as lighting.frag sums all of them: shadeSurface() with no punctual lights gives
 //      emissive + sun + IBL, then punctualLight() is added per surviving light. A culled light only
 //      ever contributes exactly zero in the fragment path (it is beyond its range), so both paths agree.
-// Writes the same HDR image as lighting.frag: lit surfaces, 0 for the background (the skybox fills it).
+// Writes the same HDR image as lighting.frag followed by skybox.frag: lit surfaces, and the background
+// (lib/background.glsl) where no surface is, so that this path needs no full-screen fragment pass.
+#include "lib/background.glsl"
 #include "lib/gbuffer_read.glsl"
 #include "shared/lighting_types.h"
 
@@ -123,7 +125,7 @@ void main() {
 
   Surface surface;
   if (!readSurface(pixel, surface, depth)) {
-    imageStore(hdrOutput, pixel, vec4(0.0));  // background: the skybox pass fills it
+    imageStore(hdrOutput, pixel, vec4(backgroundRadiance((vec2(pixel) + 0.5) * frame.viewport.zw), 1.0));
     return;
   }
   vec3 v = normalize(frame.cameraPosition.xyz - surface.position);
