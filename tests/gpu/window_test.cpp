@@ -237,10 +237,13 @@ TEST_F(WindowTest, PresentsResizesMinimizesRestoresAndCloses) {
 
   EXPECT_GE(presented, 100u) << "at least 100 frames are presented";
   EXPECT_GE(windowSession.presentedFrames(), 100u);
-  // Timings reached the overlay's history: every renderer pass plus the overlay pass.
+  // Timings reached the overlay's history: every renderer pass plus the overlay pass (the skybox pass only
+  // after fragment lighting: compute lighting writes the background itself).
   std::vector<std::string> names;
   for (const auto& series : windowSession.history().passes()) names.push_back(series.name);
-  for (const char* expected : {"shadow cascades", "depth prepass", "gbuffer", "lighting", "skybox", "tonemap", "overlay"}) {
+  std::vector<const char*> expectedPasses = {"shadow cascades", "depth prepass", "gbuffer", "lighting", "tonemap", "overlay"};
+  if (settings.lighting == renderer::LightingPath::Fragment) expectedPasses.push_back("skybox");
+  for (const char* expected : expectedPasses) {
     EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << "no GPU time for pass " << expected;
   }
 
