@@ -13,10 +13,8 @@
 #include "passes/visibility/visibility_pass.h"
 #include "renderer/camera.h"
 #include "scene/default_scene.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test_support.h"
 #include "support/render_helpers.h"
-#include "support/test_paths.h"
 
 namespace salamander::test {
 namespace {
@@ -91,11 +89,9 @@ class GBufferPathsTest : public GpuTest {
 
   void checkAsset(const std::string& relative, const std::string& name,
                   std::optional<renderer::CameraState> camera = std::nullopt) {
-    const auto path = assetPath(relative);
-    SKIP_WITHOUT_ASSET(path);
-    auto scene = scene::loadGltf(path);
-    ASSERT_TRUE(scene.ok()) << scene.error().message;
-    checkScene(*scene, camera ? *camera : renderer::frameBounds(scene->bounds, glm::radians(45.0f)), name);
+    withAssetScene(relative, camera, [&](const scene::CpuScene& scene, const renderer::CameraState& view) {
+      checkScene(scene, view, name);
+    });
   }
 
   TestRender render_;

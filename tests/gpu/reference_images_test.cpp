@@ -11,11 +11,9 @@
 #include "output/image_file.h"
 #include "renderer/camera.h"
 #include "scene/default_scene.h"
-#include "scene/gltf_loader.h"
 #include "support/gpu_test_support.h"
 #include "support/image_metrics.h"
 #include "support/render_helpers.h"
-#include "support/test_paths.h"
 
 namespace salamander::test {
 namespace {
@@ -60,11 +58,9 @@ class ReferenceImagesTest : public GpuTest {
   // `camera`: nullopt frames the model's bounds.
   void checkAsset(const std::string& relative, const std::string& name,
                   std::optional<renderer::CameraState> camera = std::nullopt) {
-    const auto path = assetPath(relative);
-    SKIP_WITHOUT_ASSET(path);
-    auto scene = scene::loadGltf(path);
-    ASSERT_TRUE(scene.ok()) << scene.error().message;
-    check(*scene, camera ? *camera : renderer::frameBounds(scene->bounds, glm::radians(45.0f)), name);
+    withAssetScene(relative, camera, [&](const scene::CpuScene& scene, const renderer::CameraState& view) {
+      check(scene, view, name);
+    });
   }
 };
 

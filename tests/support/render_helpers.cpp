@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "output/image_file.h"
+#include "scene/gltf_loader.h"
 #include "support/test_paths.h"
 
 namespace salamander::test {
@@ -61,6 +62,15 @@ void saveForInspection(const output::ReadbackImage& image, const std::string& na
     }
   }
   (void)output::writePng(outputDirectory() / (name + ".png"), image.width, image.height, bytes);
+}
+
+void withAssetScene(const std::string& relative, const std::optional<renderer::CameraState>& camera,
+                    const std::function<void(const scene::CpuScene&, const renderer::CameraState&)>& check) {
+  const auto path = assetPath(relative);
+  SKIP_WITHOUT_ASSET(path);
+  auto scene = scene::loadGltf(path);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  check(*scene, camera ? *camera : renderer::frameBounds(scene->bounds, glm::radians(45.0f)));
 }
 
 renderer::RenderSettings linearSettings() {

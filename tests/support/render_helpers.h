@@ -1,7 +1,9 @@
 // Helpers for GPU tests: render a CpuScene headless through the real pipeline and inspect pixels.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -38,6 +40,12 @@ glm::vec3 pixelLinear(const output::ReadbackImage& image, std::uint32_t x, std::
 glm::vec3 pixelFromSrgb(const output::ReadbackImage& image, std::uint32_t x, std::uint32_t y);
 // Writes a float or 8-bit readback as PNG into the test output folder for a human to look at.
 void saveForInspection(const output::ReadbackImage& image, const std::string& name);
+
+// Loads ../shared/assets/<relative> and calls check(scene, camera) with `camera`, or without one a camera
+// that frames the model's bounds (45-degree field of view). Skips the current test when the asset is
+// absent (a fresh clone) and fails it when the load fails; `check` runs only with a loaded scene.
+void withAssetScene(const std::string& relative, const std::optional<renderer::CameraState>& camera,
+                    const std::function<void(const scene::CpuScene&, const renderer::CameraState&)>& check);
 
 // Settings for value comparisons: no tone mapping, no exposure change.
 renderer::RenderSettings linearSettings();
