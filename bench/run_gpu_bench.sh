@@ -170,18 +170,5 @@ case "$set_name" in
 esac
 
 tar -C "$out" -czf "$out/results.tgz" results && rm -rf "$out/results"
-# Summary: median GPU ms of the lighting pass and of the whole frame per configuration.
-python3 - "$out/results.tgz" <<'PY'
-import json, pathlib, sys, tarfile
-archive = tarfile.open(sys.argv[1])
-for member in sorted(archive.getmembers(), key=lambda m: m.name):
-    if not member.name.endswith(".json") or member.name.endswith(".benchmark.json"): continue
-    path = pathlib.Path(member.name)
-    try: data = json.loads(archive.extractfile(member).read())
-    except Exception as error: print(f"{path.name}: {error}"); continue
-    passes = {p["name"]: p for p in data["gpuPassesMs"]}
-    lighting = passes.get("lighting", {}).get("median", float("nan"))
-    print(f"{path.stem:<40} {data['device'][:22]:<22} frame med {data['gpuFrameMs']['median']:8.3f} "
-          f"p95 {data['gpuFrameMs']['p95']:8.3f}  lighting {lighting:8.3f}  cpu {data['cpuFrameMs']['median']:7.3f}  "
-          + " ".join(f"{n}={p['median']:.3f}" for n, p in passes.items() if n not in ("lighting",)))
-PY
+# Summary: median GPU ms of the whole frame and of each pass per configuration.
+python3 "$(dirname "$0")/summarize_results.py" "$out/results.tgz"
