@@ -1,8 +1,8 @@
 // Long runs: many headless frames of the default scene with per-frame churn (the camera moves every frame,
 // the number of point lights changes every few frames, the offscreen target is resized periodically), with
-// validation on (the fixture fails the test on any message), host memory (anonymous RSS, /proc/self/status) and
-// GPU memory (the allocator's totalBytes) asserted flat after warm-up. And resize storms. "RSS" below is
-// the anonymous part (see anonymousResidentBytes).
+// validation on (the fixture fails the test on any message), host memory (live malloc allocations, and
+// anonymous RSS beyond malloc's pool: see the note on arenas) and GPU memory (the allocator's totalBytes)
+// asserted flat after warm-up. And resize storms. "RSS" below is the anonymous part (anonymousResidentBytes).
 //
 // Frame counts, honestly: the issue asks for 10,000 frames with a resize every 500. On lavapipe with the
 // validation layer that takes several minutes on a 2-core CI machine (measured: see the report printed by
@@ -31,12 +31,20 @@
 // (measured: +9.7 MiB over 600 frames, a different count each call); cycling through eight counts it is flat
 // to 0.25 MiB after warm-up. The churn the issue asks for (the count changes every few frames) is kept.
 //
+// Malloc arenas: glibc gives a thread that finds the arenas busy a new one (up to 8 per core), and an arena
+// keeps the memory it was given after frees. On a busy 2-core machine llvmpipe's threads and ours contend
+// more, so the pool grows in steps with no leak (reproduced with two busy loops beside the test: anonymous
+// RSS 148.1 -> 166.5 MiB over 600 frames, malloc's pool 232.1 -> 250.6 MiB, live allocations 183.5 MiB
+// flat to 0.1 MiB; a CI run saw 107.6 -> 161.5 MiB). So the test bounds the live allocations
+// (mallinfo2) and the anonymous memory beyond malloc's pool, not the anonymous RSS itself.
+//
 // Transparent huge pages: the allocator advises huge pages for host-visible texture and geometry blocks
 // (src/gpu/memory/device_allocator.cpp), and khugepaged collapses advised ranges into 2 MiB pages
 // whenever it gets round to them, which moves RSS by megabytes at moments no test controls (seen: a
 // +9.6 MiB step between two checkpoints in a CI run). That is not a leak, and it would make an RSS bound
 // meaningless, so the fixture turns THP off for its own process (prctl PR_SET_THP_DISABLE) before any
 // memory is allocated; everything else runs exactly as in the app.
+#include <malloc.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -73,6 +81,17 @@ std::uint64_t anonymousResidentBytes() {
   }
   ADD_FAILURE() << "no RssAnon in /proc/self/status";
   return 0;
+}
+
+// What malloc holds for live allocations in every arena, and what it has taken from the system for them
+// (glibc mallinfo2: uordblks / arena, both plus the chunks it mmaps directly, hblkhd).
+struct HeapBytes {
+  std::uint64_t inUse;
+  std::uint64_t fromSystem;
+};
+HeapBytes heapBytes() {
+  const struct mallinfo2 info = mallinfo2();
+  return {info.uordblks + info.hblkhd, info.arena + info.hblkhd};
 }
 
 double mebibytes(std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
@@ -131,6 +150,7 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
     std::uint32_t frame;
     VkExtent2D extent;
     std::uint64_t resident;
+    HeapBytes heap;
     std::uint64_t gpu;
     std::uint32_t allocations;
   };
@@ -162,7 +182,7 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
       render_.session->statistics().clear();
       if (resize >= warmupResizes * 2) {
         const std::uint64_t gpu = gpuBytes();
-        checkpoints.push_back({frame, extent, anonymousResidentBytes(), gpu, context().allocator().report().allocationCount});
+        checkpoints.push_back({frame, extent, anonymousResidentBytes(), heapBytes(), gpu, context().allocator().report().allocationCount});
       }
     }
   }
@@ -170,9 +190,10 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
   std::printf("%u frames (resize every %u) in %.1f s: %.2f ms a frame\n", frames, resizeEvery, seconds,
               seconds * 1000.0 / frames);
   for (const Checkpoint& checkpoint : checkpoints) {
-    std::printf("  frame %5u at %ux%u: anonymous RSS %.2f MiB, GPU %.2f MiB in %u allocations\n", checkpoint.frame,
-                checkpoint.extent.width, checkpoint.extent.height, mebibytes(checkpoint.resident),
-                mebibytes(checkpoint.gpu), checkpoint.allocations);
+    std::printf("  frame %5u at %ux%u: anonymous RSS %.2f MiB, heap %.2f MiB in use of %.2f, GPU %.2f MiB in %u allocations\n",
+                checkpoint.frame, checkpoint.extent.width, checkpoint.extent.height, mebibytes(checkpoint.resident),
+                mebibytes(checkpoint.heap.inUse), mebibytes(checkpoint.heap.fromSystem), mebibytes(checkpoint.gpu),
+                checkpoint.allocations);
   }
   ASSERT_GE(checkpoints.size(), 4u);
 
@@ -182,13 +203,25 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
     EXPECT_EQ(checkpoint.gpu, reference.gpu) << "GPU memory changed by frame " << checkpoint.frame;
     EXPECT_EQ(checkpoint.allocations, reference.allocations) << "GPU allocations changed by frame " << checkpoint.frame;
   }
-  // Host memory: after warm-up the RSS may move by allocator noise, not grow with the frame count. The bound
-  // catches a leak of 256 bytes a frame over the measured frames (or 512 KiB, whichever is larger).
+  // Host memory, in two parts (the note on malloc arenas at the top says why not RSS alone). The bounds catch
+  // a leak of 256 bytes a frame over the measured frames (or 512 KiB, whichever is larger).
   const std::uint32_t measuredFrames = checkpoints.back().frame - checkpoints.front().frame;
-  const std::int64_t growth = static_cast<std::int64_t>(checkpoints.back().resident) -
-                              static_cast<std::int64_t>(checkpoints.front().resident);
   const std::int64_t bound = std::max<std::int64_t>(512 << 10, std::int64_t{256} * measuredFrames);
-  EXPECT_LT(growth, bound) << "RSS grew by " << growth << " bytes over " << measuredFrames << " frames";
+  const auto growth = [&](auto member) {
+    return static_cast<std::int64_t>(member(checkpoints.back())) - static_cast<std::int64_t>(member(checkpoints.front()));
+  };
+  // 1. Live malloc allocations (ours, the driver's, the validation layer's) do not grow with the frame count.
+  const std::int64_t heapGrowth = growth([](const Checkpoint& checkpoint) { return checkpoint.heap.inUse; });
+  EXPECT_LT(heapGrowth, bound) << "live heap allocations grew by " << heapGrowth << " bytes over " << measuredFrames
+                               << " frames";
+  // 2. Anonymous memory grows no more than malloc's own pool did: nothing outside malloc (mmap, JIT code,
+  // driver mappings) accumulates. Pages of the pool taken before the first checkpoint and first touched
+  // after it count as growth here, so this part has a floor of 2 MiB.
+  const std::int64_t residentGrowth = growth([](const Checkpoint& checkpoint) { return checkpoint.resident; });
+  const std::int64_t poolGrowth = growth([](const Checkpoint& checkpoint) { return checkpoint.heap.fromSystem; });
+  EXPECT_LT(residentGrowth - poolGrowth, std::max<std::int64_t>(2 << 20, bound))
+      << "anonymous RSS grew by " << residentGrowth << " bytes over " << measuredFrames << " frames, malloc's pool by "
+      << poolGrowth;
 }
 
 TEST_F(LongRunTest, ResizeStormsKeepMemoryFlat) {
