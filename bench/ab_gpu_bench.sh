@@ -10,21 +10,17 @@
 # each scene with each binary and prints their mean difference (scripts/png_difference.py); packs the
 # reports into OUT_DIR/results.tgz and prints each configuration's frame and per-pass medians last.
 set -uo pipefail
+source "$(dirname "$0")/gpu_bench_common.sh"
 case "${1:-}" in
   pack)
     build=${2:?usage: ab_gpu_bench.sh pack BUILD BASELINE_BUILD}
     baseline=${3:?usage: ab_gpu_bench.sh pack BUILD BASELINE_BUILD}
     set -e
     ../shared/device/pack-gpu "$build/salamander" "$baseline/salamander"
-    for side in bin:"$build" baseline:"$baseline"; do
-      folder=.gpu/${side%%:*} source_build=${side#*:}
-      mkdir -p "$folder"
-      cp "$source_build/salamander" "$folder/" && strip "$folder/salamander"
-      cp -r "$source_build/shaders" "$folder/shaders" && rm -f "$folder"/shaders/*.d
-    done
+    copy_build "$build" .gpu/bin
+    copy_build "$baseline" .gpu/baseline
     mkdir -p .gpu/assets && cp "${SALAMANDER_ASSETS:-../shared/assets}/Sponza/glTF-Draco/sponza_cd.glb" .gpu/assets/
-    tree_bytes=$(git ls-files -co --exclude-standard -z | xargs -0 du -cb 2>/dev/null | tail -1 | cut -f1)
-    total=$(( tree_bytes + $(du -sb .gpu | cut -f1) ))
+    total=$(( $(working_tree_bytes) + $(du -sb .gpu | cut -f1) ))
     echo "ab_gpu_bench: .gpu + working tree = $(( total >> 20 )) MiB (limit 64)"
     [ "$total" -lt $(( 64 << 20 )) ] || { echo "ab_gpu_bench: over the 64 MiB carry limit" >&2; exit 1; }
     exit 0
@@ -36,10 +32,8 @@ esac
 out=${2:?usage: ab_gpu_bench.sh run OUT_DIR [ROUNDS]}
 rounds=${3:-2}
 sponza=.gpu/assets/sponza_cd.glb
-camera="eye=-11,2,-0.3;target=-10,2,-0.3;fov=57.29578;near=0.1;far=100"  # Sponza-bench.gltf's BenchCamera
 mkdir -p "$out/results"
-nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm,temperature.gpu,power.draw --format=csv \
-  > "$out/results/nvidia-smi.txt" 2>&1 || true
+record_card "$out/results"
 
 measure() {  # measure SIDE NAME ARGS...
   local side=$1 name=$2; shift 2
@@ -51,13 +45,13 @@ for round in $(seq "$rounds"); do
   for side in baseline bin; do
     measure "$side" "default-4k-1024-r$round" --size 3840x2160 --lights 1024 --frames 200
     measure "$side" "default-1080p-1024-r$round" --size 1920x1080 --lights 1024 --frames 200
-    measure "$side" "draco-4k-1024-r$round" "$sponza" --camera "$camera" --size 3840x2160 --lights 1024 --frames 200
+    measure "$side" "draco-4k-1024-r$round" "$sponza" --camera "$draco_camera" --size 3840x2160 --lights 1024 --frames 200
   done
 done
 for side in baseline bin; do
   ".gpu/$side/salamander" --headless --size 960x540 --frames 2 --out "$out/results/image-default-$side.png" \
     > "$out/results/image-default-$side.txt" 2>&1
-  ".gpu/$side/salamander" "$sponza" --headless --camera "$camera" --size 960x540 --frames 2 \
+  ".gpu/$side/salamander" "$sponza" --headless --camera "$draco_camera" --size 960x540 --frames 2 \
     --out "$out/results/image-draco-$side.png" > "$out/results/image-draco-$side.txt" 2>&1
 done
 for scene in default draco; do

@@ -14,16 +14,14 @@
 #   run(command="source .gpu/env.sh && bash bench/run_gpu_bench.sh $OUT decoded", carry=[".gpu-overflow"])
 # run_gpu_bench.sh moves .gpu-overflow/ back beside the other images and stops if any image is missing.
 set -euo pipefail
+source "$(dirname "$0")/gpu_bench_common.sh"
 split=0
 if [ "${1:-}" = --split ]; then split=1; shift; fi
 build=${1:-build-perf}
 assets=${SALAMANDER_ASSETS:-../shared/assets}
 ../shared/device/pack-gpu "$build/salamander"
-mkdir -p .gpu/bin .gpu/assets/Sponza/glTF-Draco-decoded .gpu/assets/Sponza/glTF .gpu/assets/DamagedHelmet/glTF
-cp "$build/salamander" .gpu/bin/
-strip .gpu/bin/salamander
-cp -r "$build/shaders" .gpu/bin/shaders
-rm -f .gpu/bin/shaders/*.d
+copy_build "$build" .gpu/bin
+mkdir -p .gpu/assets/Sponza/glTF-Draco-decoded .gpu/assets/Sponza/glTF .gpu/assets/DamagedHelmet/glTF
 cp "$assets/Sponza/glTF-Draco-decoded/Sponza-bench.gltf" "$assets/Sponza/glTF-Draco-decoded/Sponza.bin" \
   .gpu/assets/Sponza/glTF-Draco-decoded/
 # Only the images the bench file names (all of them are 1024 px).
@@ -41,7 +39,7 @@ for texture in "$assets"/DamagedHelmet/glTF/*.jpg; do
   "$tool/downscale_jpeg" "$texture" ".gpu/assets/DamagedHelmet/glTF/$(basename "$texture")" 4
 done
 rm -rf "$tool"
-tree_bytes=$(git ls-files -co --exclude-standard -z | xargs -0 du -cb 2>/dev/null | tail -1 | cut -f1)
+tree_bytes=$(working_tree_bytes)
 gpu_bytes=$(du -sb .gpu | cut -f1)
 total=$(( tree_bytes + gpu_bytes ))
 if [ "$split" = 1 ]; then

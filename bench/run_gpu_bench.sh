@@ -10,14 +10,14 @@
 # BenchCamera's pose given explicitly, for when the decoded Sponza does not fit the 64 MiB carry limit; it
 # also renders one image in each device profile (src/gpu/device_features.h) and compares them.
 set -uo pipefail
+source "$(dirname "$0")/gpu_bench_common.sh"
 out=${1:?usage: run_gpu_bench.sh OUT_DIR [SET]}
 set_name=${2:-main}
 bin=.gpu/bin/salamander
 sponza=.gpu/assets/Sponza/glTF-Draco-decoded/Sponza-bench.gltf
 helmet=.gpu/assets/DamagedHelmet/glTF/DamagedHelmet.gltf
 mkdir -p "$out/results"
-nvidia-smi --query-gpu=name,driver_version,clocks.sm,clocks.max.sm,temperature.gpu,power.draw --format=csv \
-  > "$out/results/nvidia-smi.txt" 2>&1 || true
+record_card "$out/results"
 
 run() {  # run NAME ARGS...
   local name=$1; shift
@@ -32,7 +32,6 @@ sponza_run() {  # sponza_run NAME SIZE LIGHTS PATH [FRAMES]
     --warmup "${6:-10}"
 }
 
-draco_camera="eye=-11,2,-0.3;target=-10,2,-0.3;fov=57.29578;near=0.1;far=100"  # BenchCamera's node
 draco_run() {  # draco_run NAME SIZE LIGHTS PATH FRAMES WARMUP [ARGS...]
   local name=$1 size=$2 lights=$3 path=$4 frames=$5 warmup=$6; shift 6
   run "$name" .gpu/assets/sponza_cd.glb --camera "$draco_camera" --size "$size" --lights "$lights" \
