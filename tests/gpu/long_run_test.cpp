@@ -205,20 +205,22 @@ TEST_F(LongRunTest, MemoryStaysFlatOverManyFramesWithChurn) {
   }
   // Host memory, in two parts (the note on malloc arenas at the top says why not RSS alone). The bounds catch
   // a leak of 256 bytes a frame over the measured frames (or 512 KiB, whichever is larger).
-  const std::uint32_t measuredFrames = checkpoints.back().frame - checkpoints.front().frame;
+  const Checkpoint& first = checkpoints.front();
+  const Checkpoint& last = checkpoints.back();
+  const std::uint32_t measuredFrames = last.frame - first.frame;
   const std::int64_t bound = std::max<std::int64_t>(512 << 10, std::int64_t{256} * measuredFrames);
-  const auto growth = [&](auto member) {
-    return static_cast<std::int64_t>(member(checkpoints.back())) - static_cast<std::int64_t>(member(checkpoints.front()));
+  const auto growth = [](std::uint64_t before, std::uint64_t after) {
+    return static_cast<std::int64_t>(after) - static_cast<std::int64_t>(before);
   };
   // 1. Live malloc allocations (ours, the driver's, the validation layer's) do not grow with the frame count.
-  const std::int64_t heapGrowth = growth([](const Checkpoint& checkpoint) { return checkpoint.heap.inUse; });
+  const std::int64_t heapGrowth = growth(first.heap.inUse, last.heap.inUse);
   EXPECT_LT(heapGrowth, bound) << "live heap allocations grew by " << heapGrowth << " bytes over " << measuredFrames
                                << " frames";
   // 2. Anonymous memory grows no more than malloc's own pool did: nothing outside malloc (mmap, JIT code,
   // driver mappings) accumulates. Pages of the pool taken before the first checkpoint and first touched
   // after it count as growth here, so this part has a floor of 2 MiB.
-  const std::int64_t residentGrowth = growth([](const Checkpoint& checkpoint) { return checkpoint.resident; });
-  const std::int64_t poolGrowth = growth([](const Checkpoint& checkpoint) { return checkpoint.heap.fromSystem; });
+  const std::int64_t residentGrowth = growth(first.resident, last.resident);
+  const std::int64_t poolGrowth = growth(first.heap.fromSystem, last.heap.fromSystem);
   EXPECT_LT(residentGrowth - poolGrowth, std::max<std::int64_t>(2 << 20, bound))
       << "anonymous RSS grew by " << residentGrowth << " bytes over " << measuredFrames << " frames, malloc's pool by "
       << poolGrowth;
