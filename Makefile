@@ -7,10 +7,10 @@ WERROR ?= $(if $(CI),ON,OFF)
 ARGS ?=
 # --- reliability (issue 7): `make test` also builds the CPU-only unit tests and the libFuzzer targets with
 # clang + ASan+UBSan in $(SANITIZE_BUILD_DIR) and runs them there (ctest labels unit and fuzz, each fuzz
-# target for $(FUZZ_SECONDS) s). SANITIZE_TESTS=OFF leaves this half out.
+# target for a fixed number of executions from a fixed seed: tests/fuzz/CMakeLists.txt).
+# SANITIZE_TESTS=OFF leaves this half out.
 SANITIZE_BUILD_DIR ?= build-asan
 SANITIZE_TESTS ?= ON
-FUZZ_SECONDS ?= 40
 
 .PHONY: all deps configure build run test clean sanitize-build
 
@@ -40,7 +40,7 @@ endif
 sanitize-build: deps
 	@cmake -S . -B $(SANITIZE_BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
 	  -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS=-gline-tables-only -DSALAMANDER_SANITIZE=ON \
-	  -DSALAMANDER_FUZZ=ON -DSALAMANDER_FUZZ_SECONDS=$(FUZZ_SECONDS) >/dev/null
+	  -DSALAMANDER_FUZZ=ON >/dev/null
 	@cmake --build $(SANITIZE_BUILD_DIR) --target unit_tests fuzz_gltf fuzz_image fuzz_hdr
 
 clean:

@@ -1,33 +1,42 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer targets of tests/fuzz for a bounded time each (issue 7).
+# Runs the libFuzzer targets of tests/fuzz (issue 7), in one of two modes:
 #
-#   scripts/fuzz.sh [--seconds N] [TARGET...]          builds build-asan/ (clang, ASan+UBSan) and fuzzes
-#   scripts/fuzz.sh --fuzzer BINARY --work DIR TARGET   what ctest runs (label "fuzz"), binary already built
+#   scripts/fuzz.sh [--seconds N] [--seed S] [TARGET...]   exploration (developers): builds build-asan/ (clang,
+#                                                            ASan+UBSan) and fuzzes each target for N seconds
+#                                                            (default 40) from a random seed (S, default 0 =
+#                                                            a new one each run), the corpus kept between runs
+#   scripts/fuzz.sh --fuzzer BINARY --work DIR --runs N [--seed S] TARGET
+#                                                            what ctest runs (label "fuzz"): exactly N executions
+#                                                            from seed S (default 1), from a corpus made afresh
+#                                                            in DIR, binary already built
 #
-# TARGET is gltf, image or hdr (default: all three). The corpus each run starts from, in DIR/TARGET/corpus:
-# the committed seeds (tests/fuzz/corpus/TARGET), the committed regressions (tests/fuzz/regressions/TARGET)
-# and the small files of the matching kind in ../shared/assets when it is there. The corpus is kept between
-# runs, so local runs build on earlier ones. A crash, hang, leak or out-of-memory ends with exit status 1 and
-# the input saved in DIR/TARGET/artifacts; commit it as tests/fuzz/regressions/TARGET/<name> and the unit
-# test FuzzRegressions.ReplayCommittedInputs replays it on every `make test`.
+# TARGET is gltf, image or hdr (default: all three). The corpus a run starts from, in DIR/TARGET/corpus: the
+# committed seeds (tests/fuzz/corpus/TARGET), the committed regressions (tests/fuzz/regressions/TARGET) and the
+# small files of the matching kind in ../shared/assets when it is there. libFuzzer first executes every one of
+# them, then mutates. A crash, hang, leak or out-of-memory ends with exit status 1 and the input saved in
+# DIR/TARGET/artifacts; commit it as tests/fuzz/regressions/TARGET/<name> and the unit test
+# FuzzRegressions.ReplayCommittedInputs replays it on every `make test`.
 #
-# --seed N (default $FUZZ_SEED, else 1) fixes libFuzzer's random seed, so that `make test` explores the same
-# inputs on every run and a red CI means a change, not luck; --seed 0 draws a new seed each run (use it
-# locally, for longer, to find new problems).
+# Why two modes: a run bounded by time explores as many inputs as the machine manages, so two machines test
+# different inputs and a busy CI machine could fail what an idle one passed. With --runs the same seed, corpus
+# and binary give the same inputs on every machine, so `make test` has one verdict everywhere; time-bounded,
+# random-seed exploration is for finding new problems, here.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds=40
-seed="${FUZZ_SEED:-1}"
+runs=""
+seed=""
 fuzzer=""
 work=""
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds="$2"; shift 2 ;;
+    --runs) runs="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --fuzzer) fuzzer="$2"; shift 2 ;;
     --work) work="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0"; exit 0 ;;
     gltf|image|hdr) targets+=("$1"); shift ;;
     *) echo "fuzz.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -36,6 +45,16 @@ done
 if [ -n "$fuzzer" ] && [ ${#targets[@]} -ne 1 ]; then
   echo "fuzz.sh: --fuzzer runs exactly one target" >&2
   exit 2
+fi
+if [ -n "$runs" ]; then
+  [ -z "$seed" ] && seed=1
+  [ "$seed" = 0 ] && { echo "fuzz.sh: --runs needs a fixed --seed (not 0)" >&2; exit 2; }
+  budget=(-runs="$runs")
+  hang_seconds=60  # a hang, not a slow machine: no input of a fixed run comes near it
+else
+  [ -z "$seed" ] && seed=0
+  budget=(-max_total_time="$seconds")
+  hang_seconds=10
 fi
 
 build="$root/build-asan"
@@ -62,6 +81,8 @@ for target in "${targets[@]}"; do
   binary="${fuzzer:-$build/tests/fuzz/fuzz_$target}"
   corpus="$work/$target/corpus"
   artifacts="$work/$target/artifacts"
+  # A fixed run starts from exactly the committed and shared inputs, never from what earlier runs added.
+  [ -n "$runs" ] && rm -rf "$corpus"
   mkdir -p "$corpus" "$artifacts"
   for directory in "$root/tests/fuzz/corpus/$target" "$root/tests/fuzz/regressions/$target"; do
     [ -d "$directory" ] && find "$directory" -type f ! -name '*.md' -exec cp -f {} "$corpus/" \;
@@ -71,9 +92,9 @@ for target in "${targets[@]}"; do
   done < <(seed_files "$target")
   dictionary=()
   [ -f "$root/tests/fuzz/$target.dict" ] && dictionary=(-dict="$root/tests/fuzz/$target.dict")
-  echo "fuzz.sh: $target for ${seconds}s (seed $seed) from $(find "$corpus" -type f | wc -l) corpus inputs"
+  echo "fuzz.sh: $target, ${budget[0]#-} (seed $seed), from $(find "$corpus" -type f | wc -l) corpus inputs"
   # -rss_limit_mb/-malloc_limit_mb make "allocates without bound" a finding; -timeout makes a hang one.
-  if ! "$binary" "$corpus" "${dictionary[@]}" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 \
+  if ! "$binary" "$corpus" "${dictionary[@]}" "${budget[@]}" -seed="$seed" -timeout="$hang_seconds" -rss_limit_mb=2048 \
       -malloc_limit_mb=2048 -max_len=131072 -print_final_stats=1 -artifact_prefix="$artifacts/"; then
     echo "fuzz.sh: $target FOUND A PROBLEM; the input is in $artifacts:" >&2
     ls -1 "$artifacts" >&2

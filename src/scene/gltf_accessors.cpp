@@ -1,4 +1,5 @@
-// glTF accessors -> arrays, with every byte range checked against the real buffer sizes first.
+// glTF accessors -> arrays, with every byte range checked against the real buffer sizes first, before
+// anything is allocated for the elements: the memory a read takes is bounded by the bytes the file holds.
 // All arithmetic on file-supplied sizes is done in 64 bits after bounding the factors, so it cannot wrap:
 // counts are limited to kMaxElements (2^26) and strides to 252 (tinygltf rejects larger), so
 // count * stride < 2^34; offsets are compared against lengths before anything is added to them.
@@ -125,19 +126,35 @@ Result<ElementRange> locateElements(const tinygltf::Model& model, int viewIndex,
   return ElementRange{viewBytes->data() + byteOffset, stride, static_cast<std::size_t>(count)};
 }
 
-// Calls decode(elementBytes, elementIndex) for every element the accessor stores, dense ones first and then
-// the sparse substitutions. Elements with neither (no bufferView, not in the sparse set) keep the caller's
-// initial value, which glTF defines as zero.
-template <typename Decode>
-Status forEachElement(const tinygltf::Model& model, const tinygltf::Accessor& accessor, std::size_t elementSize,
-                      const std::string& what, Decode&& decode) {
+// Where an accessor's elements are, every byte range checked against its buffer: the dense elements (from
+// its bufferView, if any) and the sparse substitutions (indices and values). Located before the caller
+// allocates anything for the elements, so that a count the file cannot back is an error, not an allocation.
+struct AccessorElements {
+  ElementRange dense;           // count 0 when the accessor has no bufferView (its elements start as zero)
+  ElementRange sparseIndices;   // count 0 when the accessor is not sparse
+  ElementRange sparseValues;
+  int sparseIndexType = 0;
+  std::size_t sparseIndexSize = 0;
+};
+
+// An accessor with no bufferView is zeros plus its sparse substitutions: the file holds almost nothing of
+// it, so its count is bounded separately (2^20 elements, 16 MiB as vec4) instead of by a buffer's size.
+constexpr std::uint64_t kMaxElementsWithoutBufferView = std::uint64_t{1} << 20;
+
+Result<AccessorElements> locateAccessorElements(const tinygltf::Model& model, const tinygltf::Accessor& accessor,
+                                                std::size_t elementSize, const std::string& what) {
+  AccessorElements elements;
   if (accessor.bufferView >= 0) {
     auto range = locateElements(model, accessor.bufferView, accessor.byteOffset, accessor.count, elementSize,
                                 /*tightlyPacked=*/false, what);
     if (!range.ok()) return range.error();
-    for (std::size_t index = 0; index < range->count; ++index) decode(range->data + index * range->stride, index);
+    elements.dense = *range;
+  } else if (accessor.count > kMaxElementsWithoutBufferView) {
+    return makeError("{}: {} elements without a bufferView (all zeros but for sparse substitutions) are more than "
+                     "the supported {}",
+                     what, accessor.count, kMaxElementsWithoutBufferView);
   }
-  if (!accessor.sparse.isSparse) return success();
+  if (!accessor.sparse.isSparse) return elements;
 
   const auto& sparse = accessor.sparse;
   if (sparse.count <= 0 || static_cast<std::uint64_t>(sparse.count) > accessor.count) {
@@ -150,20 +167,35 @@ Status forEachElement(const tinygltf::Model& model, const tinygltf::Accessor& ac
   if (sparse.indices.byteOffset < 0 || sparse.values.byteOffset < 0) {
     return makeError("{}: negative sparse byteOffset", what);
   }
-  const auto indexSize = static_cast<std::size_t>(componentSizeOf(sparse.indices.componentType));
+  elements.sparseIndexType = sparse.indices.componentType;
+  elements.sparseIndexSize = static_cast<std::size_t>(componentSizeOf(sparse.indices.componentType));
   auto indices = locateElements(model, sparse.indices.bufferView, static_cast<std::uint64_t>(sparse.indices.byteOffset),
-                                static_cast<std::uint64_t>(sparse.count), indexSize, true, what + " sparse indices");
+                                static_cast<std::uint64_t>(sparse.count), elements.sparseIndexSize, true,
+                                what + " sparse indices");
   if (!indices.ok()) return indices.error();
   auto values = locateElements(model, sparse.values.bufferView, static_cast<std::uint64_t>(sparse.values.byteOffset),
                                static_cast<std::uint64_t>(sparse.count), elementSize, true, what + " sparse values");
   if (!values.ok()) return values.error();
-  for (std::size_t entry = 0; entry < indices->count; ++entry) {
-    const std::uint32_t target = componentAsIndex(indices->data + entry * indexSize, sparse.indices.componentType);
-    if (target >= accessor.count) {
-      return makeError("{}: sparse index {} (entry {}) is not below the accessor count {}", what, target, entry,
-                       accessor.count);
+  elements.sparseIndices = *indices;
+  elements.sparseValues = *values;
+  return elements;
+}
+
+// Calls decode(elementBytes, elementIndex) for every element located by locateAccessorElements, dense ones
+// first and then the sparse substitutions. Elements with neither keep the caller's initial value, which glTF
+// defines as zero. Fails on a sparse index that is not below `count`.
+template <typename Decode>
+Status forEachElement(const AccessorElements& elements, std::uint64_t count, const std::string& what,
+                      Decode&& decode) {
+  const ElementRange& dense = elements.dense;
+  for (std::size_t index = 0; index < dense.count; ++index) decode(dense.data + index * dense.stride, index);
+  const ElementRange& indices = elements.sparseIndices;
+  for (std::size_t entry = 0; entry < indices.count; ++entry) {
+    const std::uint32_t target = componentAsIndex(indices.data + entry * indices.stride, elements.sparseIndexType);
+    if (target >= count) {
+      return makeError("{}: sparse index {} (entry {}) is not below the accessor count {}", what, target, entry, count);
     }
-    decode(values->data + entry * elementSize, target);
+    decode(elements.sparseValues.data + entry * elements.sparseValues.stride, target);
   }
   return success();
 }
@@ -203,13 +235,15 @@ Result<AttributeStream> readFloatAccessor(const tinygltf::Model& model, int acce
   if (components == 0) return makeError("{}: type {} is not SCALAR or VEC2..4", where, accessor.type);
   if (componentSize == 0) return makeError("{}: unsupported componentType {}", where, accessor.componentType);
 
+  const auto elementSize = static_cast<std::size_t>(components * componentSize);
+  auto elements = locateAccessorElements(model, accessor, elementSize, where);
+  if (!elements.ok()) return elements.error();
   AttributeStream stream;
   stream.components = components;
   stream.values.assign(accessor.count, glm::vec4(0.0f));
   const int componentType = accessor.componentType;
   const bool normalized = accessor.normalized;
-  const auto elementSize = static_cast<std::size_t>(components * componentSize);
-  SALAMANDER_TRY(forEachElement(model, accessor, elementSize, where,
+  SALAMANDER_TRY(forEachElement(*elements, accessor.count, where,
                                 [&](const std::uint8_t* element, std::size_t index) {
                                   glm::vec4& value = stream.values[index];
                                   for (int component = 0; component < components; ++component) {
@@ -230,10 +264,12 @@ Result<std::vector<std::uint32_t>> readIndexAccessor(const tinygltf::Model& mode
     return makeError("{}: indices must be SCALAR unsigned byte/short/int (type {}, componentType {})", where,
                      accessor.type, accessor.componentType);
   }
-  std::vector<std::uint32_t> indices(accessor.count, 0u);
   const int componentType = accessor.componentType;
   const auto elementSize = static_cast<std::size_t>(componentSizeOf(componentType));
-  SALAMANDER_TRY(forEachElement(model, accessor, elementSize, where,
+  auto elements = locateAccessorElements(model, accessor, elementSize, where);
+  if (!elements.ok()) return elements.error();
+  std::vector<std::uint32_t> indices(accessor.count, 0u);
+  SALAMANDER_TRY(forEachElement(*elements, accessor.count, where,
                                 [&](const std::uint8_t* element, std::size_t index) {
                                   indices[index] = componentAsIndex(element, componentType);
                                 }));

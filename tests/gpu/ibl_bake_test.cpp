@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
@@ -291,22 +290,6 @@ TEST_F(IblBakeTest, RejectsInvalidInputAndClampsMips) {
   EXPECT_EQ(environment->prefilteredMips, 3u);
   EXPECT_EQ(environment->prefilteredCube.mipLevels(), 3u);
   EXPECT_LT(maxRelativeError(readAll(context(), environment->prefilteredCube, 2), 1.0), 0.02);
-}
-
-// Manual benchmark (--gtest_also_run_disabled_tests): the default settings on a 2048x1024 procedural sky,
-// written to test-output/ibl_default.
-TEST_F(IblBakeTest, DISABLED_DefaultSettingsTiming) {
-  const scene::HdrImage sky = scene::makeProceduralSky(glm::normalize(glm::vec3(0.3f, 0.5f, 0.4f)), 2048, 1024);
-  const auto start = std::chrono::steady_clock::now();
-  auto environment = passes::bakeEnvironment(context(), sky);
-  ASSERT_TRUE(environment.ok()) << environment.error().message;
-  const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  const passes::EnvironmentTimings& timings = environment->timings;
-  std::printf("default bake %.0f ms: cube %.0f, irradiance %.0f, prefilter %.0f, brdf lut %.0f\n", total,
-              timings.cubeMs, timings.irradianceMs, timings.prefilterMs, timings.brdfLutMs);
-  // For a human to look at.
-  const Status written = passes::writeEnvironment(context(), *environment, test::outputDirectory() / "ibl_default");
-  EXPECT_TRUE(written.ok()) << written.error().message;
 }
 
 }  // namespace

@@ -22,8 +22,8 @@
 // frame, with a fixed camera and a single frame in flight too) and the process grows by about 0.7 MiB a
 // frame that the driver never returns; the renderer's own GPU memory stays exactly flat and the
 // fragment lighting path is flat on the host too. So on lavapipe the long run renders with the
-// fragment lighting path, and DISABLED_ComputeLightingHostMemoryOnLavapipe keeps the measurement for
-// whoever takes the issue on. Elsewhere the long run alternates both lighting paths.
+// fragment lighting path, and scripts/measure-lavapipe-compute-growth.sh keeps the measurement (it says
+// when to run it) for whoever takes the issue on. Elsewhere the long run alternates both lighting paths.
 //
 // Also on lavapipe: llvmpipe keeps a compiled variant of a shader per distinct value of the uniforms that
 // bound its loops (here the light count), for the life of the process. A light count that takes a new
@@ -250,20 +250,6 @@ TEST_F(LongRunTest, ResizeStormsKeepMemoryFlat) {
   std::printf("64 resizes in %.1f s\n", std::chrono::duration<double>(Clock::now() - start).count());
   EXPECT_EQ(gpuBytes(), gpuBefore) << "GPU memory after the storm differs from before it";
   EXPECT_EQ(context().allocator().report().allocationCount, allocationsBefore);
-}
-
-// See the known issue at the top: compute lighting on lavapipe grows the host by ~0.7 MiB a frame.
-TEST_F(LongRunTest, DISABLED_ComputeLightingHostMemoryOnLavapipe) {
-  ASSERT_TRUE(render_.session);
-  renderer::RenderSettings settings;
-  settings.lighting = renderer::LightingPath::Compute;
-  (void)render_.session->render(50, base_, settings);
-  const std::uint64_t before = anonymousResidentBytes();
-  (void)render_.session->render(200, base_, settings);
-  render_.session->statistics().clear();
-  const std::int64_t growth = static_cast<std::int64_t>(anonymousResidentBytes()) - static_cast<std::int64_t>(before);
-  std::printf("compute lighting: RSS grew %.1f MiB over 200 frames\n", static_cast<double>(growth) / (1 << 20));
-  EXPECT_LT(growth, std::int64_t{512} << 10);
 }
 
 }  // namespace

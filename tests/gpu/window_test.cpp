@@ -30,6 +30,10 @@
 namespace salamander::test {
 namespace {
 
+// Waits for the X server poll every 10 ms, 3000 times (30 s) at most: Xvfb answers in milliseconds even on
+// a busy machine, so the bound only ends a wait for a size that never comes.
+constexpr int kWindowWaitAttempts = 3000;
+
 bool displayRequired() { return std::getenv("SALAMANDER_REQUIRE_DISPLAY") != nullptr; }
 
 class WindowTest : public GpuTest {
@@ -53,9 +57,10 @@ class WindowTest : public GpuTest {
     return options;
   }
 
-  // Processes events until the framebuffer has `size` (X servers resize asynchronously).
+  // Processes events until the framebuffer has `size` (X servers resize asynchronously), for up to
+  // kWindowWaitAttempts: far more than a busy machine's X server takes, only a guard against a size never set.
   static bool waitForSize(output::Window& window, VkExtent2D size) {
-    for (int attempt = 0; attempt < 200; ++attempt) {
+    for (int attempt = 0; attempt < kWindowWaitAttempts; ++attempt) {
       window.pollEvents();
       const VkExtent2D extent = window.framebufferExtent();
       if (extent.width == size.width && extent.height == size.height) return true;
@@ -196,7 +201,8 @@ TEST_F(WindowTest, PresentsResizesMinimizesRestoresAndCloses) {
   // F11: fullscreen on the (Xvfb) monitor and back; each is a swapchain recreation at the new size.
   const VkExtent2D windowed = (*window)->framebufferExtent();
   (*window)->toggleFullscreen();
-  for (int attempt = 0; attempt < 100 && (*window)->framebufferExtent().width == windowed.width; ++attempt) {
+  for (int attempt = 0; attempt < kWindowWaitAttempts && (*window)->framebufferExtent().width == windowed.width;
+       ++attempt) {
     (*window)->pollEvents();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -28,6 +28,7 @@
 #pragma GCC diagnostic pop
 
 #include "fuzz/fuzz_inputs.h"
+#include "unit/peak_resident.h"
 #include "scene/gltf_loader.h"
 #include "scene/hdr_image.h"
 
@@ -59,6 +60,28 @@ void writeBytes(const fs::path& path, const Bytes& bytes) {
   stream.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 void writeText(const fs::path& path, const std::string& text) { writeBytes(path, Bytes(text.begin(), text.end())); }
+
+using test::kBadInputPeakGrowthLimit;
+using test::peakGrowthSince;
+using test::resetPeakResident;
+
+// Runs load() (which loads `path`) as the tests of this file load every bad input: the peak resident memory
+// may grow by at most kBadInputPeakGrowthLimit while it does, whatever the file claims.
+template <typename Load>
+auto bounded(const fs::path& path, Load&& load) {
+  const std::uint64_t baseline = resetPeakResident();
+  auto result = load();
+  const std::uint64_t growth = peakGrowthSince(baseline);
+  EXPECT_LT(growth, kBadInputPeakGrowthLimit) << "loading " << path << " raised the peak resident memory by "
+                                              << (growth >> 20) << " MiB";
+  return result;
+}
+Result<CpuScene> loadBounded(const fs::path& path) {
+  return bounded(path, [&] { return loadGltf(path, {.decodeThreads = 1}); });
+}
+Result<HdrImage> loadHdrBounded(const fs::path& path) {
+  return bounded(path, [&] { return loadHdr(path); });
+}
 
 // --- images made here: a 16x16 gradient as PNG and as JPEG.
 void appendTo(void* context, void* data, int size) {
@@ -142,7 +165,7 @@ struct TextureOutcome {
 };
 TextureOutcome loadWithTexture(const fs::path& directory, const std::string& fileName, const Bytes& texture) {
   writeBytes(directory / fileName, texture);
-  auto result = loadGltf(writeTexturedScene(directory, fileName), {.decodeThreads = 1});
+  auto result = loadBounded(writeTexturedScene(directory, fileName));
   EXPECT_TRUE(result.ok()) << "a broken texture failed the whole load: " << result.error().message;
   if (!result) return {};
   const CpuScene& scene = result.value();
@@ -279,7 +302,7 @@ Json triangleDocument() {
 
 std::string expectError(const fs::path& directory, const Json& document, const std::string& name = "broken.gltf") {
   writeText(directory / name, document.dump());
-  auto result = loadGltf(directory / name, {.decodeThreads = 1});
+  auto result = loadBounded(directory / name);
   EXPECT_FALSE(result.ok()) << document.dump();
   if (result.ok()) return {};
   EXPECT_CONTAINS(result.error().message, name);
@@ -344,30 +367,27 @@ TEST(BadGltf, HugeAndNegativeCounts) {
   expectError(directory, component);
 }
 
-// Peak resident memory since the last resetPeakResident() (Linux: /proc/self/clear_refs, VmHWM).
-void resetPeakResident() { std::ofstream("/proc/self/clear_refs") << "5"; }
-std::uint64_t peakResidentBytes() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.rfind("VmHWM:", 0) == 0) return std::stoull(line.substr(6)) * 1024;  // in kB
-  }
-  return 0;
-}
-
-// KNOWN ISSUE, disabled until fixed: readFloatAccessor/readIndexAccessor (src/scene/gltf_accessors.cpp)
-// size their output from the accessor's count (up to 2^26 elements: 1 GiB of vec4) before checking that
-// the elements lie inside the bufferView, so a 1 KB file makes the loader touch up to 1 GiB and spend
-// seconds before rejecting it. Checking the range first makes this pass; then remove DISABLED_.
-TEST(BadGltf, DISABLED_HugeCountsAreRejectedBeforeAllocating) {
+// An accessor count the file cannot back (2^26 VEC3 floats, 768 MiB, from a 36-byte bufferView) is refused
+// before the reader allocates anything for it (src/scene/gltf_accessors.cpp checks every range first): the
+// peak resident memory grows by far less than the 1 GiB of vec4 the count would ask for. Also an accessor
+// with no bufferView (zeros) whose count is beyond the documented 2^20.
+TEST(BadGltf, HugeCountsAreRejectedBeforeAllocating) {
   const fs::path directory = scratchDirectory();
   Json document = triangleDocument();
   document["accessors"][0]["count"] = std::uint64_t{1} << 26;  // 2^26 VEC3 floats from a 36-byte view
   writeText(directory / "huge_count.gltf", document.dump());
-  resetPeakResident();
-  const std::uint64_t baseline = peakResidentBytes();  // right after the reset: the current RSS
+  const std::uint64_t baseline = resetPeakResident();
   EXPECT_FALSE(loadGltf(directory / "huge_count.gltf").ok());
-  const std::uint64_t growth = peakResidentBytes() - baseline;
-  EXPECT_LT(growth, 64u << 20) << "rejecting a 1 KB file touched " << (growth >> 20) << " MiB more";
+  const std::uint64_t growth = peakGrowthSince(baseline);
+  EXPECT_LT(growth, kBadInputPeakGrowthLimit) << "rejecting a 1 KB file touched " << (growth >> 20) << " MiB more";
+
+  Json zeros = triangleDocument();
+  zeros["accessors"][0].erase("bufferView");
+  zeros["accessors"][0]["count"] = std::uint64_t{1} << 25;
+  writeText(directory / "huge_zeros.gltf", zeros.dump());
+  auto zerosResult = loadBounded(directory / "huge_zeros.gltf");
+  ASSERT_FALSE(zerosResult.ok());
+  EXPECT_CONTAINS(zerosResult.error().message, "without a bufferView");
 }
 
 TEST(BadGltf, DataUriShorterThanItsByteLength) {
@@ -409,17 +429,17 @@ TEST(BadGltf, GlbImageBufferViews) {
   const fs::path directory = scratchDirectory();
   const Bytes png = makePng();
   writeBytes(directory / "image.glb", glbWithImage(png, png.size()));
-  auto good = loadGltf(directory / "image.glb", {.decodeThreads = 1});
+  auto good = loadBounded(directory / "image.glb");
   ASSERT_TRUE(good.ok()) << good.error().message;
   EXPECT_FALSE(good->images.at(0).isFallback);
   // A view of 2^31 bytes over a chunk of a few hundred: an error before anything reads the bytes.
   writeBytes(directory / "huge_view.glb", glbWithImage(png, std::uint64_t{1} << 31));
-  auto huge = loadGltf(directory / "huge_view.glb", {.decodeThreads = 1});
+  auto huge = loadBounded(directory / "huge_view.glb");
   ASSERT_FALSE(huge.ok());
   EXPECT_CONTAINS(huge.error().message, "huge_view.glb");
   // The embedded image claims 100000x100000: the fallback, not a 40 GB allocation.
   writeBytes(directory / "huge_image.glb", glbWithImage(pngClaiming(100000, 100000), png.size()));
-  auto claims = loadGltf(directory / "huge_image.glb", {.decodeThreads = 1});
+  auto claims = loadBounded(directory / "huge_image.glb");
   ASSERT_TRUE(claims.ok()) << claims.error().message;
   EXPECT_TRUE(claims->images.at(0).isFallback);
 }
@@ -435,13 +455,13 @@ TEST(BadHdr, NonUtf8PathsAndHeadersAtTheSizeLimit) {
   // 32768x32768 is the largest accepted size (16 GiB of floats): with no pixels it must be refused from the
   // file's length, before the image is allocated. Likewise with a valid first run-length scanline only.
   writeText(odd, header + "-Y 32768 +X 32768\n");
-  auto limit = loadHdr(odd);
+  auto limit = loadHdrBounded(odd);
   ASSERT_FALSE(limit.ok());
   EXPECT_CONTAINS(limit.error().message, "truncated");
   std::string scanline = "\x02\x02\x00\x08";
   for (int channel = 0; channel < 4; ++channel) scanline += std::string("\x88\x40", 2);  // a run of 8
   writeText(directory / "one_scanline.hdr", header + "-Y 32768 +X 8\n" + scanline);
-  EXPECT_FALSE(loadHdr(directory / "one_scanline.hdr").ok());
+  EXPECT_FALSE(loadHdrBounded(directory / "one_scanline.hdr").ok());
   // Only a header, with CRLF line ends and without the final newline.
   writeText(directory / "crlf_header.hdr", "#?RADIANCE\r\nFORMAT=32-bit_rle_rgbe\r\n\r\n-Y 2 +X 2");
   auto crlf = loadHdr(directory / "crlf_header.hdr");
@@ -583,7 +603,11 @@ TEST(FuzzRegressions, ReplayCommittedInputs) {
         if (!entry.is_regular_file() || entry.path().extension() == ".md") continue;
         std::ifstream stream(entry.path(), std::ios::binary);
         const Bytes bytes((std::istreambuf_iterator<char>(stream)), std::istreambuf_iterator<char>());
+        const std::uint64_t baseline = resetPeakResident();
         EXPECT_EQ(fuzz::runInput(target, bytes, directory), "") << entry.path();
+        const std::uint64_t growth = peakGrowthSince(baseline);
+        EXPECT_LT(growth, kBadInputPeakGrowthLimit)
+            << entry.path() << " raised the peak resident memory by " << (growth >> 20) << " MiB";
         ++replayed;
       }
     }

@@ -258,7 +258,8 @@ TEST(GeometryCacheLoad, FreshSourcesAndDisabledStoreNothing) {
   ASSERT_TRUE(loadGltf(scene, {.useTextureCache = false, .useGeometryCache = false,
                                .geometryCacheDirectory = cacheDirectory}).ok());
   EXPECT_EQ(entryCount(cacheDirectory), 0u);
-  fs::last_write_time(directory / "triangle.bin", fs::file_time_type::clock::now());
+  // "Just now" as a time that stays unsettled however slowly this machine gets to the load: ahead of the clock.
+  fs::last_write_time(directory / "triangle.bin", fs::file_time_type::clock::now() + std::chrono::hours(1));
   ASSERT_TRUE(loadGltf(scene, {.useTextureCache = false, .geometryCacheDirectory = cacheDirectory}).ok());
   EXPECT_EQ(entryCount(cacheDirectory), 0u) << "a source modified just now must not be stored";
 }

@@ -591,8 +591,9 @@ TEST(TextureCacheLoad, DisabledFreshAndBrokenSourcesStoreNothing) {
   ASSERT_TRUE(disabled.ok()) << disabled.error().message;
   EXPECT_FALSE(fs::exists(cacheDirectory));
 
-  // Just written: its time may not tell a same-size rewrite apart yet (TextureCacheKey::settled).
-  writeTexture(directory / "fresh.png", patternImage(8, 8, 2), std::chrono::minutes(0));
+  // Just written: its time may not tell a same-size rewrite apart yet (TextureCacheKey::settled). Dated an
+  // hour ahead of the clock, so that it is still unsettled when the load looks, however busy the machine.
+  writeTexture(directory / "fresh.png", patternImage(8, 8, 2), std::chrono::minutes(-60));
   auto fresh = loadGltf(writeScene(directory, quadDocument("fresh.png"), "fresh.gltf"),
                         {.textureCacheDirectory = cacheDirectory});
   ASSERT_TRUE(fresh.ok()) << fresh.error().message;
