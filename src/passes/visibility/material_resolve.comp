@@ -83,10 +83,11 @@ void main() {
   surface.coordinates.ddy[1] = uvDown.zw;
   surface.dpdx = world * right;
   surface.dpdy = world * down;
-  surface.normal = cofactor(draw.model) * (mat3(v0.normal, v1.normal, v2.normal) * b);
+  // As scene.vert: the normal and the tangent's handedness follow the mirroring (lib/transforms.glsl).
+  surface.normal = normalMatrix(draw.model) * (mat3(v0.normal, v1.normal, v2.normal) * b);
   mat3x4 tangents = mat3x4(v0.tangent, v1.tangent, v2.tangent);
   vec4 tangent = tangents * b;
-  surface.tangent = vec4(mat3(draw.model) * tangent.xyz, tangent.w);
+  surface.tangent = vec4(mat3(draw.model) * tangent.xyz, worldHandedness(tangent.w, draw.model));
   // Vulkan's facing: counter-clockwise on screen (the pipelines' front face; clockwise for mirrored draws)
   // is a negative determinant of the homogeneous corners (x, y, w) with y pointing down.
   float orientation = determinant(mat3(c0.xyw, c1.xyw, c2.xyw));
