@@ -23,6 +23,7 @@ find_package(spdlog REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(draco REQUIRED)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (libmeshoptimizer-dev's CMake config)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
 find_program(GLSLC glslc REQUIRED)
@@ -57,7 +58,8 @@ file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
 add_library(salamander_scene STATIC ${SCENE_SOURCES})
 target_compile_definitions(salamander_scene PRIVATE TINYGLTF_ENABLE_DRACO)
 target_include_directories(salamander_scene PRIVATE /usr/include/stb)
-target_link_libraries(salamander_scene PUBLIC salamander_core PRIVATE draco::draco PkgConfig::WEBP)
+target_link_libraries(salamander_scene PUBLIC salamander_core PRIVATE draco::draco meshoptimizer::meshoptimizer
+  PkgConfig::WEBP)
 
 # --- gpu + frame: device, allocator, RAII resources, uploads; the pass layer (render graph).
 file(GLOB_RECURSE GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp src/frame/*.cpp)

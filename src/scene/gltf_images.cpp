@@ -227,6 +227,15 @@ struct ImageDecoder::State {
 
   std::optional<Image> decodeThroughCache(std::size_t index) {
     EncodedImage& image = encoded[index];
+    if (image.unsampled) {  // a 1x1 white placeholder (see EncodedImage::unsampled)
+      Image placeholder;
+      placeholder.name = image.name;
+      placeholder.width = 1;
+      placeholder.height = 1;
+      placeholder.rgba8 = {255, 255, 255, 255};
+      image.bytes = {};
+      return placeholder;
+    }
     if (cache == nullptr || !image.problem.empty()) return decode(image, problems[index]);
     std::optional<TextureCacheKey> key;
     if (!image.cacheIdentity.empty()) {

@@ -5,9 +5,13 @@
 //   2. prepareJson: a pre-pass over the JSON with nlohmann::json that rejects what tinygltf 2.7 would accept
 //      silently or crash on (negative offsets read as 0, bufferViews outside their buffer, which its image
 //      code dereferences unchecked), takes every image data URI out of tinygltf's hands (it fails the
-//      whole load on a webp or empty one) and strips the Draco primitives' `indices` (see below);
+//      whole load on a webp or empty one), strips the Draco primitives' `indices` (see below), validates
+//      the EXT_meshopt_compression bufferViews and replaces their fallback buffers by a 1-byte placeholder
+//      (see gltf_meshopt.cpp: they need not exist, and tinygltf fails on a .gltf buffer without a uri);
 //   3. tinygltf parses (no image decoding: our callback keeps the encoded bytes);
-//   4. images decode on worker threads while the geometry, materials and nodes are converted.
+//   4. the extension lists are checked (gltf_extensions.cpp) and the meshopt bufferViews are decoded into a
+//      buffer of their own, which the views then point into: everything after reads them as plain views;
+//   5. images decode on worker threads while the geometry, materials and nodes are converted.
 //
 // tinygltf's own Draco support is compiled out: it indexes accessors, bufferViews and decoded attributes
 // without any bounds check (a malformed file crashes it). We decode KHR_draco_mesh_compression ourselves
@@ -72,16 +76,51 @@ struct EmbeddedImage {
   std::string problem;  // non-empty when the URI could not be decoded
 };
 
+// EXT_meshopt_compression's size rules, checked by the pre-pass before anything is allocated, so that a
+// small file never makes the loader allocate much more than the data it holds:
+//  - a view has at most kMeshoptMaxCount elements (as accessors) of at most 256 bytes;
+//  - a view decodes to at most meshoptMaxExpansion(mode) times its compressed byteLength: the bitstreams
+//    cannot expand more (ATTRIBUTES: 2 header bits stand for 16 zero deltas of one byte column, 64x;
+//    TRIANGLES: at least one code byte per triangle of three indices of up to 4 bytes, 12x; INDICES: at
+//    least one byte per index of up to 4 bytes, 4x), so a view that claims more is corrupt;
+//  - all views together decode to at most kMeshoptMaxExpansion times the bytes of the buffers that are
+//    loaded (views may share compressed bytes, so the rule per view does not bound the sum).
+enum class MeshoptMode { Attributes, Triangles, Indices };
+inline constexpr std::uint64_t kMeshoptMaxCount = std::uint64_t{1} << 26;
+inline constexpr std::uint64_t kMeshoptMaxExpansion = 64;
+constexpr std::uint64_t meshoptMaxExpansion(MeshoptMode mode) {
+  return mode == MeshoptMode::Attributes ? kMeshoptMaxExpansion : mode == MeshoptMode::Triangles ? 12 : 4;
+}
+enum class MeshoptFilter { None, Octahedral, Quaternion, Exponential };
+
+// The EXT_meshopt_compression object of one bufferView, validated by the pre-pass against the rules of the
+// extension and the size limits of gltf_meshopt.cpp: the decoded data is exactly the view's byteLength
+// (count * byteStride), and the compressed bytes lie inside `buffer`, which is not a placeholder.
+struct MeshoptView {
+  int buffer = -1;
+  std::uint64_t byteOffset = 0;
+  std::uint64_t byteLength = 0;  // of the compressed data
+  std::uint32_t byteStride = 0;
+  std::uint32_t count = 0;
+  MeshoptMode mode = MeshoptMode::Attributes;
+  MeshoptFilter filter = MeshoptFilter::None;
+};
+
 struct JsonPrepass {
   bool changed = false;  // `json` must be given to tinygltf instead of the file's JSON
   std::string json;
   std::map<std::pair<int, int>, DracoPrimitive> draco;  // (mesh, primitive) -> Draco data
   std::map<int, EmbeddedImage> embeddedImages;         // image index -> decoded data URI
+  std::map<int, MeshoptView> meshoptViews;             // bufferView index -> its compressed data
+  // Buffers only compressed bufferViews refer to (EXT_meshopt_compression fallback buffers): not loaded,
+  // tinygltf gets a 1-byte placeholder for each.
+  std::vector<int> placeholderBuffers;
 };
 
-// The pre-pass. An unparsable document is not an error here (returns an empty prepass): tinygltf then
-// fails on it with its own message, which is the one the user sees.
-Result<JsonPrepass> prepareJson(std::string_view json);
+// The pre-pass. `binary`: the JSON is a .glb's (whose buffer 0 without a uri is the BIN chunk). An
+// unparsable document is not an error here (returns an empty prepass): tinygltf then fails on it with its
+// own message, which is the one the user sees.
+Result<JsonPrepass> prepareJson(std::string_view json, bool binary);
 
 // Base64 (RFC 4648, padding optional, whitespace not allowed); false on any other character.
 bool decodeBase64(std::string_view text, std::vector<std::uint8_t>& out);
@@ -142,6 +181,32 @@ struct DracoGeometry {
 Result<DracoGeometry> decodeDraco(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
                                   const DracoPrimitive& draco, const std::string& what);
 
+// --- EXT_meshopt_compression (gltf_meshopt.cpp)
+
+// Decodes every bufferView of `prepass.meshoptViews` (with its filter) into one new buffer appended to
+// `model.buffers` and points the views there (byteOffset 16-byte aligned), so that accessors, Draco and
+// animation data read them as plain bufferViews. Errors name the bufferView and meshopt's error code.
+Status decodeMeshoptViews(tinygltf::Model& model, const JsonPrepass& prepass);
+
+// --- extensions (gltf_extensions.cpp; the list of implemented ones is scene/gltf_extensions.h)
+
+// Fails when `extensionsRequired` names an extension the loader does not implement; adds one warning
+// naming the extensions of `extensionsUsed` it ignores.
+Status checkExtensions(const tinygltf::Model& model, Warnings& warnings);
+
+// The image a texture samples: EXT_texture_webp's `source`, else the texture's `source`, else (a texture
+// with no fallback) KHR_texture_basisu's KTX2 image, which cannot be decoded. -1 when there is none.
+int textureImageSource(const tinygltf::Texture& texture);
+
+// KHR_texture_basisu's KTX2 images: those no texture samples (each of their textures uses its fallback)
+// are not decoded; those a texture without a fallback samples become checkers with this problem. Fails
+// when KHR_texture_basisu is required and a texture has no fallback; one warning for the fallbacks used.
+struct Ktx2Images {
+  std::vector<int> unsampled;
+  std::map<int, std::string> undecodable;  // image index -> the warning's problem
+};
+Result<Ktx2Images> resolveBasisuTextures(const tinygltf::Model& model, Warnings& warnings);
+
 // --- geometry (gltf_geometry.cpp): meshes -> CpuScene::meshes/vertices/indices.
 Status loadMeshes(const tinygltf::Model& model, const JsonPrepass& prepass, CpuScene& scene, Warnings& warnings);
 
@@ -171,6 +236,9 @@ struct EncodedImage {
   // The colour spaces the materials sample the image in: the decoder makes (or the cache gives) a mip
   // chain for each (scene/mip_chain.h).
   ColorSpaces colorSpaces = 0;
+  // No texture samples the image (a KHR_texture_basisu KTX2 image whose textures use their fallback): it is
+  // not decoded and becomes a 1x1 white placeholder, without a warning.
+  bool unsampled = false;
 };
 
 // Takes the encoded bytes out of `model` (moved, not copied). `container` is the loaded .gltf/.glb, named

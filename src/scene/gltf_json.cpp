@@ -2,15 +2,11 @@
 #include <algorithm>
 #include <cstring>
 
-#include <nlohmann/json.hpp>
-
 #include "core/log.h"
 #include "scene/gltf_internal.h"
+#include "scene/gltf_json_members.h"
 
 namespace salamander::scene::gltf {
-namespace {
-
-using Json = nlohmann::json;
 
 // A member that glTF defines as a non-negative integer. tinygltf reads a negative or fractional one as
 // absent (offset 0), which would silently read the wrong bytes, so any other JSON type is an error here.
@@ -29,15 +25,17 @@ Status readUnsigned(const Json& object, const char* key, const std::string& wher
   return success();
 }
 
+const Json* arrayMember(const Json& object, const char* key) {
+  const auto found = object.find(key);
+  return (found != object.end() && found->is_array()) ? &*found : nullptr;
+}
+
+namespace {
+
 Status checkUnsigned(const Json& object, const char* key, const std::string& where) {
   std::uint64_t ignored = 0;
   bool present = false;
   return readUnsigned(object, key, where, ignored, present);
-}
-
-const Json* arrayMember(const Json& object, const char* key) {
-  const auto found = object.find(key);
-  return (found != object.end() && found->is_array()) ? &*found : nullptr;
 }
 
 // bufferViews must lie inside their buffer's declared byteLength (tinygltf guarantees that a loaded
@@ -204,7 +202,7 @@ int base64Value(char character) {
 
 }  // namespace
 
-Result<JsonPrepass> prepareJson(std::string_view json) {
+Result<JsonPrepass> prepareJson(std::string_view json, bool binary) {
   JsonPrepass prepass;
   Json document = Json::parse(json.begin(), json.end(), nullptr, /*allow_exceptions=*/false);
   if (document.is_discarded() || !document.is_object()) return prepass;  // tinygltf reports it
@@ -212,6 +210,7 @@ Result<JsonPrepass> prepareJson(std::string_view json) {
   SALAMANDER_TRY(checkBufferViews(document));
   SALAMANDER_TRY(checkAccessors(document));
   SALAMANDER_TRY(takeDracoPrimitives(document, prepass));
+  SALAMANDER_TRY(takeMeshoptViews(document, binary, prepass));
   takeEmbeddedImages(document, prepass);
   if (prepass.changed) prepass.json = document.dump(-1, ' ', false, Json::error_handler_t::replace);
   return prepass;

@@ -4,7 +4,6 @@
 #include "scene/gltf_internal.h"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <chrono>
 #include <cstring>
@@ -26,12 +25,6 @@ using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
-
-// extensionsRequired we can honour; anything else must fail the load (glTF: a client that does not support a
-// required extension must not load the asset). tinygltf 2.7 only records the list.
-constexpr std::array<std::string_view, 6> kSupportedRequiredExtensions = {
-    "KHR_lights_punctual",        "KHR_texture_transform", "KHR_materials_emissive_strength",
-    "KHR_draco_mesh_compression", "EXT_texture_webp",      "KHR_mesh_quantization"};
 
 constexpr std::uint32_t kJsonChunkType = 0x4E4F534A;  // "JSON"
 
@@ -175,7 +168,7 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   }
   JsonPrepass prepass;
   if (json) {
-    auto prepared = prepareJson(*json);
+    auto prepared = prepareJson(*json, binary);
     if (!prepared.ok()) return withFile(prepared.error());
     prepass = std::move(prepared).value();
   }
@@ -219,17 +212,15 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   bytes = {};
   prepass.json = {};
 
-  for (const std::string& extension : model.extensionsRequired) {
-    if (std::find(kSupportedRequiredExtensions.begin(), kSupportedRequiredExtensions.end(), extension) ==
-        kSupportedRequiredExtensions.end()) {
-      return makeError("{}: requires the extension {}, which is not supported", file, extension);
-    }
-  }
-
   CpuScene scene;
   scene.name = displayPath(path.stem());
   Warnings warnings(file, scene.warnings);
   if (!parseWarning.empty()) warnings.add(fmt::format("tinygltf: {}", trimmed(parseWarning)));
+  // The extension lists (scene/gltf_extensions.h), then the data the extensions change before any reader.
+  if (auto status = checkExtensions(model, warnings); !status.ok()) return withFile(status.error());
+  if (auto status = decodeMeshoptViews(model, prepass); !status.ok()) return withFile(status.error());
+  auto ktx2Images = resolveBasisuTextures(model, warnings);
+  if (!ktx2Images.ok()) return withFile(ktx2Images.error());
   scene.timings.parseMs = millisecondsSince(parseStart);
 
   // Materials first (quick: no pixels): they say in which colour spaces each image is sampled, which the
@@ -253,6 +244,10 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
       imageColorSpaces(scene.materials, scene.textures, encodedImages.size());
   for (std::size_t index = 0; index < encodedImages.size(); ++index) {
     encodedImages[index].colorSpaces = colorSpaces[index];
+  }
+  for (const int image : ktx2Images->unsampled) encodedImages.at(static_cast<std::size_t>(image)).unsampled = true;
+  for (const auto& [image, problem] : ktx2Images->undecodable) {
+    encodedImages.at(static_cast<std::size_t>(image)).problem = problem;
   }
   ImageDecoder decoder(std::move(encodedImages), threads, textureCache ? &*textureCache : nullptr,
                        options.keepCachedPixelsOnDisk ? TextureCacheRead::KeepOnDisk : TextureCacheRead::IntoMemory);

@@ -1,7 +1,9 @@
-// glTF 2.0 (.gltf, .glb, embedded data URIs, Draco, WebP) -> CpuScene. Never includes Vulkan.
-// Expected failures (missing file, malformed JSON, out-of-range accessors, unsupported required
-// extensions, ...) come back as an Error naming the file and the problem; missing or undecodable textures
-// become a magenta/black checker with one warning in CpuScene::warnings.
+// glTF 2.0 (.gltf, .glb, embedded data URIs) -> CpuScene. Never includes Vulkan. The extensions it
+// implements (Draco and meshopt compression, mesh quantization, WebP, lights, texture transforms, ...) are
+// listed in scene/gltf_extensions.h; another one is ignored with one warning when the file only uses it.
+// Expected failures (missing file, malformed JSON, out-of-range accessors, corrupt compressed data, a
+// required extension not in that list, ...) come back as an Error naming the file and the problem; missing
+// or undecodable textures become a magenta/black checker with one warning in CpuScene::warnings.
 #pragma once
 
 #include <filesystem>

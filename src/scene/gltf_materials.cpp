@@ -192,11 +192,8 @@ Status loadMaterials(const tinygltf::Model& model, CpuScene& scene, Warnings& wa
   for (std::size_t index = 0; index < model.textures.size(); ++index) {
     const tinygltf::Texture& source = model.textures[index];
     Texture texture;
-    texture.image = source.source;
-    // EXT_texture_webp names the WebP image; `source` (if any) is a fallback for viewers without WebP.
-    if (const tinygltf::Value* webp = extension(source.extensions, "EXT_texture_webp")) {
-      if (const auto webpSource = numberMember(*webp, "source")) texture.image = static_cast<int>(*webpSource);
-    }
+    // EXT_texture_webp's image, else `source`, else KHR_texture_basisu's (see gltf_extensions.cpp).
+    texture.image = textureImageSource(source);
     texture.sampler = source.sampler;
     if (texture.image < -1 || texture.image >= static_cast<int>(model.images.size())) {
       return makeError("texture {}: image {} does not exist ({} images)", index, texture.image, model.images.size());

@@ -130,6 +130,100 @@ scene["accessors"][0]["sparse"] = {"count": 1, "indices": {"bufferView": 2, "com
 write("gltf", "lights_cameras_sparse.gltf", json.dumps(scene, indent=1))
 
 
+
+# --- EXT_meshopt_compression: the triangle with its bufferViews compressed, so that the fuzzer reaches the
+# meshopt decoders and filters (tests/unit/gltf_meshopt_test.cpp uses meshoptimizer's own encoder). The
+# simplest valid bitstreams of the extension's specification, written here.
+def zigzag8(delta):
+    return ((~(delta << 1)) & 0xFF) if delta & 0x80 else (delta << 1) & 0xFF
+
+
+def meshopt_attributes(data, stride):
+    """Mode 0 (ATTRIBUTES): every group of 16 byte deltas stored as raw bytes (header bits 3)."""
+    count = len(data) // stride
+    block_limit = min((8192 // stride) & ~15, 256)
+    out = bytearray([0xA0])
+    previous = bytes(stride)  # the baseline element, stored as the tail below
+    for start in range(0, count, block_limit):
+        block = min(block_limit, count - start)
+        groups = (block + 15) // 16
+        for byte in range(stride):
+            header = bytearray((groups + 3) // 4)
+            for group in range(groups):
+                header[group // 4] |= 3 << (group % 4 * 2)
+            out += header
+            last = previous[byte]
+            for element in range(groups * 16):
+                delta = 0
+                if element < block:
+                    value = data[(start + element) * stride + byte]
+                    delta = (value - last) & 0xFF
+                    last = value
+                out.append(zigzag8(delta))
+        previous = data[(start + block - 1) * stride:(start + block) * stride]
+    return bytes(out) + bytes(max(32, stride) - stride) + bytes(stride)
+
+
+def varint(value):
+    out = bytearray()
+    while True:
+        out.append((value & 0x7F) | (0x80 if value > 0x7F else 0))
+        value >>= 7
+        if value == 0:
+            return bytes(out)
+
+
+def meshopt_triangles(indices):
+    """Mode 1 (TRIANGLES): every triangle coded 0xff 0xff, its three indices explicit zigzag deltas."""
+    codes, data, last = bytearray(), bytearray(), 0
+    for triangle in range(len(indices) // 3):
+        codes.append(0xFF)
+        data.append(0xFF)
+        for index in indices[triangle * 3:triangle * 3 + 3]:
+            delta = index - last
+            data += varint(((delta << 1) ^ (delta >> 31)) & 0xFFFFFFFF)
+            last = index
+    return bytes([0xE1]) + bytes(codes) + bytes(data) + bytes(16)
+
+
+normals = bytes([0, 0, 127, 0]) * 3  # +Z for the OCTAHEDRAL filter: x, y, the encoding of 1.0, w
+streams = [
+    (meshopt_attributes(positions, 12), 12, 3, "ATTRIBUTES", None, positions),
+    (meshopt_attributes(normals, 4), 4, 3, "ATTRIBUTES", "OCTAHEDRAL", normals),
+    (meshopt_triangles([0, 1, 2]), 2, 3, "TRIANGLES", None, indices[:6]),
+]
+compressed, views, fallback_length = b"", [], 0
+for stream, stride, count, mode, filter_name, plain in streams:
+    extension = {"buffer": 0, "byteOffset": len(compressed), "byteLength": len(stream), "byteStride": stride,
+                 "count": count, "mode": mode}
+    if filter_name:
+        extension["filter"] = filter_name
+    view = {"buffer": 1, "byteOffset": fallback_length, "byteLength": len(plain),
+            "extensions": {"EXT_meshopt_compression": extension}}
+    if mode == "ATTRIBUTES":
+        view["byteStride"] = stride
+    views.append(view)
+    compressed += stream + b"\x00" * (-len(stream) % 4)
+    fallback_length += len(plain) + (-len(plain) % 4)
+meshopt = {
+    "asset": {"version": "2.0"},
+    "extensionsUsed": ["EXT_meshopt_compression", "KHR_mesh_quantization"],
+    "extensionsRequired": ["EXT_meshopt_compression", "KHR_mesh_quantization"],
+    "scene": 0,
+    "scenes": [{"nodes": [0]}],
+    "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2}]}],
+    "buffers": [{"byteLength": len(compressed)},
+                {"byteLength": fallback_length, "extensions": {"EXT_meshopt_compression": {"fallback": True}}}],
+    "bufferViews": views,
+    "accessors": [
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+        {"bufferView": 1, "componentType": 5120, "normalized": True, "count": 3, "type": "VEC3"},
+        {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"},
+    ],
+}
+write("gltf", "meshopt_triangle.glb", glb(meshopt, compressed))
+
 # --- Radiance .hdr: flat (width < 8) and new-style run-length scanlines.
 def rle_scanline(pixels):
     """New-style RLE of one scanline: each of the 4 channels as runs (> 128) and dumps (<= 128)."""

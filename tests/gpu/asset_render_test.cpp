@@ -96,7 +96,13 @@ const std::vector<AssetCase>& assetCases() {
        0.1f},
       {"glTF-Asset-Generator/Positive/Material_DoubleSided/Material_DoubleSided_01.gltf", Framing::Manifest,
        kGeneratorEye, 0.3f},
-      {"glTF-Asset-Generator/Positive/Material_Mixed/Material_Mixed_00.gltf", Framing::Manifest, kGeneratorEye, 0.3f},
+      // One warning: extensionsUsed lists KHR_materials_pbrSpecularGlossiness, which is not implemented.
+      {"glTF-Asset-Generator/Positive/Material_Mixed/Material_Mixed_00.gltf", Framing::Manifest, kGeneratorEye, 0.3f,
+       {96, 72}, 1},
+      // gltfpack's EXT_meshopt_compression + KHR_mesh_quantization copies (compression_render_test.cpp
+      // compares them with the originals).
+      {"compression/DamagedHelmet-meshopt.glb"},
+      {"compression/CesiumMan-meshopt.glb", Framing::Bounds, {}, 0.05f},
   };
   return cases;
 }

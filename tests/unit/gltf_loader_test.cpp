@@ -180,6 +180,23 @@ void checkSkippedLines(const CpuScene& scene) {
   EXPECT_NE(scene.warnings[0].find("LINES"), std::string::npos) << scene.warnings[0];
 }
 
+// gltfpack's copies (KHR_mesh_quantization + EXT_meshopt_compression, see ../shared/assets/compression):
+// positions are 14-bit integers under a dequantizing node transform, which must put the model where the
+// original is, to the quantization step (largest extent / 16383; the tolerance allows two).
+std::function<void(const CpuScene&)> matchesOriginalBounds(const char* original) {
+  return [original](const CpuScene& scene) {
+    auto reference = loadGltf(test::assetPath(original));
+    ASSERT_TRUE(reference.ok()) << reference.error().message;
+    const glm::vec3 size = reference->bounds.maximum - reference->bounds.minimum;
+    const float tolerance = 2.0f * std::max({size.x, size.y, size.z}) / 16383.0f;
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(scene.bounds.minimum[axis], reference->bounds.minimum[axis], tolerance) << "axis " << axis;
+      EXPECT_NEAR(scene.bounds.maximum[axis], reference->bounds.maximum[axis], tolerance) << "axis " << axis;
+    }
+    EXPECT_EQ(scene.triangleCount(), reference->triangleCount());
+  };
+}
+
 const std::vector<SampleModel>& sampleModels() {
   // nodes, meshes, primitives, triangles (over instances), materials, textures, images, instances, warnings
   static const std::vector<SampleModel> models = {
@@ -251,7 +268,19 @@ const std::vector<SampleModel>& sampleModels() {
       {"glTF-Asset-Generator/Positive/Mesh_PrimitivesUV/Mesh_PrimitivesUV_01.gltf", 1, 1, 2, 2, 1, 2, 2, 1, 0},
       {"glTF-Asset-Generator/Positive/Material/Material_07.gltf", 1, 1, 1, 2, 1, 3, 3, 1, 0, expectNoFallbackImages},
       {"glTF-Asset-Generator/Positive/Material_AlphaMask/Material_AlphaMask_03.gltf", 1, 1, 1, 2, 1, 1, 1, 1, 0},
-      {"glTF-Asset-Generator/Positive/Material_Mixed/Material_Mixed_00.gltf", 1, 1, 2, 2, 2, 1, 1, 1, 0},
+      // extensionsUsed lists KHR_materials_pbrSpecularGlossiness, which is not implemented: one warning.
+      {"glTF-Asset-Generator/Positive/Material_Mixed/Material_Mixed_00.gltf", 1, 1, 2, 2, 2, 1, 1, 1, 1,
+       [](const CpuScene& scene) {
+         EXPECT_NE(scene.warnings.at(0).find("ignored: KHR_materials_pbrSpecularGlossiness"), std::string::npos)
+             << scene.warnings.at(0);
+       }},
+      {"compression/DamagedHelmet-meshopt.glb", 1, 1, 1, 15452, 1, 5, 5, 1, 0,
+       [](const CpuScene& scene) {
+         checkDamagedHelmet(scene);
+         matchesOriginalBounds("DamagedHelmet/glTF-Binary/DamagedHelmet.glb")(scene);
+       }},
+      {"compression/CesiumMan-meshopt.glb", 23, 1, 1, 4672, 1, 1, 1, 1, 0,
+       matchesOriginalBounds("animation/CesiumMan/glTF-Binary/CesiumMan.glb")},
   };
   return models;
 }
