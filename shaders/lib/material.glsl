@@ -52,6 +52,7 @@ struct SlotCoordinate {
   vec2 uv;
   vec2 ddx;
   vec2 ddy;
+  float viewerAnisotropy;  // > 0: sampled with sampleViewerAnisotropic() (TextureTransform::row1.w)
 };
 
 SlotCoordinate slotCoordinate(MaterialData material, uint slot, MaterialCoordinates coordinates) {
@@ -62,10 +63,41 @@ SlotCoordinate slotCoordinate(MaterialData material, uint slot, MaterialCoordina
   result.uv = linear * coordinates.uv[set] + vec2(transform.row0.z, transform.row1.z);
   result.ddx = linear * coordinates.ddx[set];
   result.ddy = linear * coordinates.ddy[set];
+  result.viewerAnisotropy = transform.row1.w;
   return result;
 }
 
+// The anisotropic filter of the Khronos Sample Viewer's renderer (SwiftShader under ANGLE), for comparisons
+// with it on devices whose own anisotropic filtering differs or is off (lavapipe): the footprint's major
+// axis m (the longer of the two texel-space gradients) and area-preserving minor extent det / |m| give
+// anisotropy a = min(|m|^2 / det, maxAnisotropy); round(a) trilinear taps, equally weighted, spread evenly
+// over the major axis (centred at offsets (i + 1/2) / n - 1/2 of it), each at lambda = log2(|m| / a): the
+// isotropic gradients of that length give the sampler exactly that lambda. The sampler is LINEAR /
+// LINEAR_MIPMAP_LINEAR without anisotropy of its own (upload/material_samplers.h).
+vec4 sampleViewerAnisotropic(sampler2D image, SlotCoordinate coordinate) {
+  vec2 size = vec2(textureSize(image, 0));
+  vec2 dx = coordinate.ddx * size;
+  vec2 dy = coordinate.ddy * size;
+  float majorSquared = max(dot(dx, dx), dot(dy, dy));
+  float determinant = abs(dx.x * dy.y - dx.y * dy.x);
+  if (!(majorSquared > 0.0)) return textureGrad(image, coordinate.uv, coordinate.ddx, coordinate.ddy);
+  float anisotropy = determinant > 0.0 ? min(majorSquared / determinant, coordinate.viewerAnisotropy)
+                                       : coordinate.viewerAnisotropy;
+  vec2 majorAxis = dot(dx, dx) >= dot(dy, dy) ? coordinate.ddx : coordinate.ddy;
+  float footprint = sqrt(majorSquared) / anisotropy;  // texels
+  vec2 gradientX = vec2(footprint / size.x, 0.0);
+  vec2 gradientY = vec2(0.0, footprint / size.y);
+  int taps = max(int(roundEven(anisotropy)), 1);
+  vec4 sum = vec4(0.0);
+  for (int tap = 0; tap < taps; ++tap) {
+    vec2 uv = coordinate.uv + majorAxis * ((float(tap) + 0.5) / float(taps) - 0.5);
+    sum += textureGrad(image, uv, gradientX, gradientY);
+  }
+  return sum / float(taps);
+}
+
 vec4 sampleSlot(sampler2D image, SlotCoordinate coordinate) {
+  if (coordinate.viewerAnisotropy > 0.0) return sampleViewerAnisotropic(image, coordinate);
 #ifndef SALAMANDER_NO_DERIVATIVES
   if (!kExplicitMaterialGradients) return texture(image, coordinate.uv);
 #endif

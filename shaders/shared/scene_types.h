@@ -35,9 +35,11 @@ SHARED_CONST(uint, kHasOcclusionTexture, 8u);
 SHARED_CONST(uint, kHasEmissiveTexture, 16u);
 
 // KHR_texture_transform for one texture slot: uv' = mat3(rows) * vec3(uv, 1); texCoord picks UV set 0 or 1.
+// row1.w > 0: the slot is sampled with the Khronos Sample Viewer's anisotropic filter, emulated in the shader
+// with at most that many taps (lib/material.glsl; upload/material_samplers.h says when).
 struct TextureTransform {
   vec4 row0;  // xyz = first row of the 3x3 affine matrix, w = texCoord set (0 or 1)
-  vec4 row1;  // xyz = second row, w unused
+  vec4 row1;  // xyz = second row, w = the viewer's maximum anisotropy, or 0: the sampler as it is
 };
 SHARED_CHECK(TextureTransform, 32);
 

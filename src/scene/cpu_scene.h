@@ -82,11 +82,14 @@ struct Image {
 enum class Filter : std::uint8_t { Nearest, Linear };
 enum class Wrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
+// A glTF sampler in GL's terms (the loader's mapping: scene/gltf_materials.cpp; what the GPU makes of it:
+// upload/material_samplers.h). The default is what a missing filter or sampler gets: LINEAR magnification,
+// LINEAR_MIPMAP_LINEAR minification, REPEAT.
 struct Sampler {
   Filter magFilter = Filter::Linear;
-  Filter minFilter = Filter::Linear;
-  Filter mipmapFilter = Filter::Linear;
-  bool useMipmaps = true;  // false for glTF minFilter NEAREST/LINEAR (no mip filtering)
+  Filter minFilter = Filter::Linear;     // X of minFilter X_MIPMAP_Y, or NEAREST / LINEAR
+  Filter mipmapFilter = Filter::Linear;  // Y of minFilter X_MIPMAP_Y; unused without mipmaps
+  bool useMipmaps = true;  // false for minFilter NEAREST / LINEAR: level 0 only
   Wrap wrapS = Wrap::Repeat;
   Wrap wrapT = Wrap::Repeat;
 };

@@ -34,37 +34,41 @@ std::optional<glm::vec2> vec2Member(const tinygltf::Value& object, const char* k
   return glm::vec2(static_cast<float>(x.GetNumberAsDouble()), static_cast<float>(y.GetNumberAsDouble()));
 }
 
-Filter magFilterOf(int glFilter) {
-  return glFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::Nearest : Filter::Linear;
+// glTF's filters are GL enums; a missing one (-1 from tinygltf) is the viewer's choice: magFilter LINEAR,
+// minFilter LINEAR_MIPMAP_LINEAR, as the Khronos Sample Viewer picks (upload/material_samplers.h says
+// what each becomes on the GPU). Returns false for a value that is no GL filter of its kind.
+bool applyMagFilter(int glFilter, Sampler& sampler) {
+  sampler.magFilter = glFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? Filter::Nearest : Filter::Linear;
+  return glFilter == -1 || glFilter == TINYGLTF_TEXTURE_FILTER_NEAREST || glFilter == TINYGLTF_TEXTURE_FILTER_LINEAR;
 }
 
-void applyMinFilter(int glFilter, Sampler& sampler) {
-  switch (glFilter) {
-    case TINYGLTF_TEXTURE_FILTER_NEAREST:
-      sampler.minFilter = Filter::Nearest;
-      sampler.useMipmaps = false;
-      break;
-    case TINYGLTF_TEXTURE_FILTER_LINEAR:
-      sampler.minFilter = Filter::Linear;
-      sampler.useMipmaps = false;
-      break;
-    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-      sampler.minFilter = Filter::Nearest;
-      sampler.mipmapFilter = Filter::Nearest;
-      break;
-    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
-      sampler.minFilter = Filter::Linear;
-      sampler.mipmapFilter = Filter::Nearest;
-      break;
-    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
-      sampler.minFilter = Filter::Nearest;
-      sampler.mipmapFilter = Filter::Linear;
-      break;
-    default:  // LINEAR_MIPMAP_LINEAR, or undefined: the best quality
-      sampler.minFilter = Filter::Linear;
-      sampler.mipmapFilter = Filter::Linear;
-      break;
+bool applyMinFilter(int glFilter, Sampler& sampler) {
+  // X_MIPMAP_Y: X within a level, Y between levels; NEAREST and LINEAR read level 0 only.
+  struct Mapping {
+    int glFilter;
+    Filter minFilter;
+    Filter mipmapFilter;
+    bool useMipmaps;
+  };
+  static constexpr Mapping kMappings[] = {
+      {TINYGLTF_TEXTURE_FILTER_NEAREST, Filter::Nearest, Filter::Nearest, false},
+      {TINYGLTF_TEXTURE_FILTER_LINEAR, Filter::Linear, Filter::Nearest, false},
+      {TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST, Filter::Nearest, Filter::Nearest, true},
+      {TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST, Filter::Linear, Filter::Nearest, true},
+      {TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR, Filter::Nearest, Filter::Linear, true},
+      {TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR, Filter::Linear, Filter::Linear, true},
+  };
+  for (const Mapping& mapping : kMappings) {
+    if (mapping.glFilter != glFilter) continue;
+    sampler.minFilter = mapping.minFilter;
+    sampler.mipmapFilter = mapping.mipmapFilter;
+    sampler.useMipmaps = mapping.useMipmaps;
+    return true;
   }
+  sampler.minFilter = Filter::Linear;  // missing, or not a filter: LINEAR_MIPMAP_LINEAR
+  sampler.mipmapFilter = Filter::Linear;
+  sampler.useMipmaps = true;
+  return glFilter == -1;
 }
 
 Wrap wrapOf(int glWrap) {
@@ -179,10 +183,17 @@ class MaterialConverter {
 
 Status loadMaterials(const tinygltf::Model& model, CpuScene& scene, Warnings& warnings) {
   scene.samplers.reserve(model.samplers.size());
-  for (const tinygltf::Sampler& source : model.samplers) {
+  for (std::size_t index = 0; index < model.samplers.size(); ++index) {
+    const tinygltf::Sampler& source = model.samplers[index];
     Sampler sampler;
-    sampler.magFilter = magFilterOf(source.magFilter);
-    applyMinFilter(source.minFilter, sampler);
+    if (!applyMagFilter(source.magFilter, sampler)) {
+      warnings.add(fmt::format("sampler {}: magFilter {} is not NEAREST (9728) or LINEAR (9729); using LINEAR", index,
+                               source.magFilter));
+    }
+    if (!applyMinFilter(source.minFilter, sampler)) {
+      warnings.add(fmt::format("sampler {}: minFilter {} is not a GL minification filter; using LINEAR_MIPMAP_LINEAR",
+                               index, source.minFilter));
+    }
     sampler.wrapS = wrapOf(source.wrapS);
     sampler.wrapT = wrapOf(source.wrapT);
     scene.samplers.push_back(sampler);

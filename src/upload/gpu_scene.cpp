@@ -10,6 +10,7 @@
 #include "scene/mip_chain.h"
 #include "scene/texture_cache.h"
 #include "shared/bindings.h"
+#include "upload/material_samplers.h"
 
 namespace salamander::upload {
 
@@ -17,25 +18,17 @@ namespace {
 
 using shared::MaterialData;
 
-VkFilter toVulkan(scene::Filter filter) { return filter == scene::Filter::Nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR; }
-
-VkSamplerAddressMode toVulkan(scene::Wrap wrap) {
-  switch (wrap) {
-    case scene::Wrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    case scene::Wrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-    case scene::Wrap::Repeat: break;
-  }
-  return VK_SAMPLER_ADDRESS_MODE_REPEAT;
-}
-
-shared::TextureTransform toShared(const scene::TextureSlot& slot) {
+// `shaderAnisotropy`: MaterialSampler::shaderAnisotropy of the slot's sampler.
+shared::TextureTransform toShared(const scene::TextureSlot& slot, float shaderAnisotropy) {
   const glm::mat3 matrix = slot.transform.matrix();
   // glm is column-major: matrix[column][row].
   return {.row0 = {matrix[0][0], matrix[1][0], matrix[2][0], static_cast<float>(slot.texCoord)},
-          .row1 = {matrix[0][1], matrix[1][1], matrix[2][1], 0.0f}};
+          .row1 = {matrix[0][1], matrix[1][1], matrix[2][1], shaderAnisotropy}};
 }
 
-MaterialData toShared(const scene::Material& material) {
+// `slotAnisotropy(slot)`: the shader anisotropy of that slot's sampler (0 for a slot without texture).
+template <typename SlotAnisotropy>
+MaterialData toShared(const scene::Material& material, const SlotAnisotropy& slotAnisotropy) {
   MaterialData data{
       .baseColorFactor = material.baseColorFactor,
       .emissiveFactor = material.emissiveFactor * material.emissiveStrength,
@@ -54,7 +47,7 @@ MaterialData toShared(const scene::Material& material) {
   const std::uint32_t flags[5] = {shared::kHasBaseColorTexture, shared::kHasMetallicRoughnessTexture,
                                   shared::kHasNormalTexture, shared::kHasOcclusionTexture, shared::kHasEmissiveTexture};
   for (int slot = 0; slot < 5; ++slot) {
-    data.transforms[slot] = toShared(*slots[slot]);
+    data.transforms[slot] = toShared(*slots[slot], slotAnisotropy(*slots[slot]));
     if (slots[slot]->texture >= 0) data.textureFlags |= flags[slot];
   }
   return data;
@@ -202,30 +195,32 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     return std::pair<std::uint32_t, int>{*created, texture.sampler};
   };
 
-  // --- samplers: [0] default, then one per glTF sampler.
-  gpuScene.samplers.push_back(gpu::createSampler(context, {.anisotropy = true, .name = "default material sampler"}));
+  // --- samplers: [0] the default (a texture without sampler), then one per glTF sampler; the mapping and
+  // both conventions in upload/material_samplers.h.
+  const FilteringConvention convention =
+      options.sampleViewerFiltering ? FilteringConvention::SampleViewer : FilteringConvention::Gltf;
+  std::vector<float> shaderAnisotropy;  // MaterialSampler::shaderAnisotropy, per entry of gpuScene.samplers
+  auto createMaterialSampler = [&](const scene::Sampler& sampler, std::string name) {
+    MaterialSampler mapped = materialSampler(sampler, convention);
+    mapped.description.name = std::move(name);
+    gpuScene.samplers.push_back(gpu::createSampler(context, mapped.description));
+    shaderAnisotropy.push_back(mapped.shaderAnisotropy);
+  };
+  createMaterialSampler(scene::Sampler{}, "default material sampler");
   for (std::size_t index = 0; index < cpu.samplers.size(); ++index) {
-    const scene::Sampler& sampler = cpu.samplers[index];
-    const bool minifyLinearly = sampler.minFilter == scene::Filter::Linear ||
-                                (options.sampleViewerFiltering && sampler.useMipmaps &&
-                                 sampler.mipmapFilter == scene::Filter::Linear && sampler.magFilter == scene::Filter::Linear);
-    gpuScene.samplers.push_back(gpu::createSampler(
-        context, {.magFilter = toVulkan(sampler.magFilter),
-                  .minFilter = minifyLinearly ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
-                  .mipmapMode = sampler.mipmapFilter == scene::Filter::Nearest ? VK_SAMPLER_MIPMAP_MODE_NEAREST
-                                                                               : VK_SAMPLER_MIPMAP_MODE_LINEAR,
-                  .addressU = toVulkan(sampler.wrapS),
-                  .addressV = toVulkan(sampler.wrapT),
-                  .maxLod = sampler.useMipmaps ? VK_LOD_CLAMP_NONE : 0.0f,
-                  .anisotropy = sampler.useMipmaps && minifyLinearly,
-                  .name = "sampler " + std::to_string(index)}));
+    createMaterialSampler(cpu.samplers[index], "sampler " + std::to_string(index));
   }
 
   // --- materials: the file's, then the glTF default material last.
   std::vector<scene::Material> materials = cpu.materials;
   materials.push_back(scene::Material{.name = "default material"});
   std::vector<MaterialData> materialData;
-  for (const scene::Material& material : materials) materialData.push_back(toShared(material));
+  auto slotAnisotropy = [&](const scene::TextureSlot& slot) {
+    if (slot.texture < 0) return 0.0f;
+    const int sampler = cpu.textures.at(static_cast<std::size_t>(slot.texture)).sampler;
+    return shaderAnisotropy.at(sampler < 0 ? 0 : static_cast<std::size_t>(sampler) + 1);
+  };
+  for (const scene::Material& material : materials) materialData.push_back(toShared(material, slotAnisotropy));
   auto materialBuffer = gpu::Buffer::create(context, {.size = materialData.size() * sizeof(MaterialData),
                                                       .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                       .category = gpu::MemoryCategory::Geometry,

@@ -43,10 +43,10 @@ struct GpuSceneStatistics {
 };
 
 struct UploadOptions {
-  // The Khronos Sample Viewer enables anisotropic filtering on every mipmapped sampler whose magFilter is
-  // not NEAREST, and its WebGL implementations then filter minification linearly even where the file asks
-  // for NEAREST_MIPMAP_LINEAR. Off (the default): the file's minFilter is honoured, as glTF specifies. On:
-  // such samplers minify linearly, for comparisons with the viewer (docs/FIDELITY.md).
+  // How material textures are filtered (upload/material_samplers.h). Off (the default): as the file's glTF
+  // samplers say, by OpenGL's definitions. On: as the Khronos Sample Viewer renders them (16x anisotropy,
+  // and so linear filtering, on mipmapped samplers whose magFilter is not NEAREST and whose minFilter
+  // blends levels), for comparisons with it (docs/FIDELITY.md).
   bool sampleViewerFiltering = false;
 };
 

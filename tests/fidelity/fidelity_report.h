@@ -24,7 +24,9 @@ struct ModelResult {
   double renderSeconds = 0.0;
 };
 
+// NaN: not measured (the project models' references have no background).
 inline std::string formatDecibels(double psnr) {
+  if (std::isnan(psnr)) return "n/a";
   return std::isinf(psnr) ? std::string("inf") : fmt::format("{:.2f}", psnr);
 }
 

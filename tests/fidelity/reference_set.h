@@ -56,11 +56,11 @@ inline glm::vec3 jsonVector(const nlohmann::json& value) {
   return {value.at(0).get<float>(), value.at(1).get<float>(), value.at(2).get<float>()};
 }
 
-// `sharedDirectory` is ../shared; the .json names files relative to its parent ("shared/assets/...").
-inline Result<ReferenceView> readReferenceView(const std::filesystem::path& sharedDirectory, const std::string& model,
-                                               ReferenceKind kind) {
-  const std::filesystem::path folder = sharedDirectory / "reference" / "sample-viewer";
-  const std::string stem = model + referenceSuffix(kind);
+// One reference's .json (beside its .png): the camera and conditions; `modelPath` turns the file's model
+// argument (as render.sh was given it) into an absolute path.
+template <typename ModelPath>
+Result<ReferenceView> readReferenceJson(const std::filesystem::path& folder, const std::string& stem,
+                                        const ModelPath& modelPath) {
   const std::filesystem::path jsonPath = folder / (stem + ".json");
   std::ifstream stream(jsonPath);
   if (!stream) return makeError("fidelity: cannot open {}", jsonPath.string());
@@ -68,19 +68,7 @@ inline Result<ReferenceView> readReferenceView(const std::filesystem::path& shar
     const nlohmann::json json = nlohmann::json::parse(stream);
     ReferenceView view;
     view.image = folder / (stem + ".png");
-    std::filesystem::path relative = json.at("args").at("model").get<std::string>();
-    // Drop the leading "shared" component: the path is relative to the folder that holds ../shared.
-    std::filesystem::path inShared;
-    bool first = true;
-    for (const auto& part : relative) {
-      if (first && part == "shared") {
-        first = false;
-        continue;
-      }
-      first = false;
-      inShared /= part;
-    }
-    view.model = sharedDirectory / inShared;
+    view.model = modelPath(std::filesystem::path(json.at("args").at("model").get<std::string>()));
     const nlohmann::json& camera = json.at("camera");
     view.camera.eye = jsonVector(camera.at("eye"));
     view.camera.target = jsonVector(camera.at("target"));
@@ -97,6 +85,48 @@ inline Result<ReferenceView> readReferenceView(const std::filesystem::path& shar
   } catch (const nlohmann::json::exception& error) {
     return makeError("fidelity: {}: {}", jsonPath.string(), error.what());
   }
+}
+
+// `sharedDirectory` is ../shared; the .json names files relative to its parent ("shared/assets/...").
+inline Result<ReferenceView> readReferenceView(const std::filesystem::path& sharedDirectory, const std::string& model,
+                                               ReferenceKind kind) {
+  return readReferenceJson(sharedDirectory / "reference" / "sample-viewer", model + referenceSuffix(kind),
+                           [&](const std::filesystem::path& relative) {
+                             // Drop the leading "shared" component: the path is relative to the folder that
+                             // holds ../shared.
+                             std::filesystem::path inShared;
+                             bool first = true;
+                             for (const auto& part : relative) {
+                               if (first && part == "shared") {
+                                 first = false;
+                                 continue;
+                               }
+                               first = false;
+                               inShared /= part;
+                             }
+                             return sharedDirectory / inShared;
+                           });
+}
+
+// Models made for this project, stored with their references in the source tree
+// (tests/fidelity/texture_filters: the model's generator make_models.py says how the references were made):
+// per model NAME, NAME_venice_none_nobg.png and NAME_venice_khr_pbr_neutral_nobg.png, tone mapping none and
+// Khronos PBR Neutral with the background off (small files; the first is also the mask of the model's
+// pixels), each .json naming the model relative to the source tree.
+inline const std::vector<std::string>& projectModelNames() {
+  static const std::vector<std::string> names = {"TextureFilterSymbols"};
+  return names;
+}
+
+inline const char* projectReferenceSuffix(ReferenceKind kind) {
+  return kind == ReferenceKind::PbrNeutral ? "_venice_khr_pbr_neutral_nobg" : "_venice_none_nobg";
+}
+
+inline Result<ReferenceView> readProjectReferenceView(const std::filesystem::path& sourceDirectory,
+                                                      const std::string& model, ReferenceKind kind) {
+  return readReferenceJson(sourceDirectory / "tests" / "fidelity" / "texture_filters" / "references",
+                           model + projectReferenceSuffix(kind),
+                           [&](const std::filesystem::path& relative) { return sourceDirectory / relative; });
 }
 
 // The --camera text that reproduces `camera` with the salamander command line.

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -102,7 +103,9 @@ std::filesystem::path docsDirectory() {
 
 void report(const SuiteState& suite) {
   std::vector<ModelResult> ordered;
-  for (const std::string& name : fidelity::referenceModelNames()) {
+  std::vector<std::string> names = fidelity::referenceModelNames();
+  names.insert(names.end(), fidelity::projectModelNames().begin(), fidelity::projectModelNames().end());
+  for (const std::string& name : names) {
     auto found = suite.results.find(name);
     if (found != suite.results.end()) ordered.push_back(found->second);
   }
@@ -239,6 +242,80 @@ TEST_P(FidelityTest, MatchesTheSampleViewer) {
       << model << ", Khronos PBR Neutral: MAE " << result.neutral.meanAbsoluteError << ", worst 1% "
       << result.neutral.worstPercentError;
 }
+
+// The models made for this project (reference_set.h: their references live in the source tree, background
+// off): the same bar, and Salamander's own filtering convention rendered too, which must be further from the
+// viewer (the strip reference | Salamander's default | the viewer's convention goes to the docs).
+class FidelityProjectModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FidelityProjectModel, MatchesTheSampleViewer) {
+  FIDELITY_REQUIRE_SUITE(suite);
+  const std::string& model = GetParam();
+  const std::filesystem::path source = SALAMANDER_SOURCE_DIR;
+  auto none = fidelity::readProjectReferenceView(source, model, ReferenceKind::None);
+  ASSERT_TRUE(none.ok()) << none.error().message;
+  auto neutral = fidelity::readProjectReferenceView(source, model, ReferenceKind::PbrNeutral);
+  ASSERT_TRUE(neutral.ok()) << neutral.error().message;
+  auto referenceNone = output::readPng(none->image);
+  ASSERT_TRUE(referenceNone.ok()) << referenceNone.error().message;
+  auto referenceNeutral = output::readPng(neutral->image);
+  ASSERT_TRUE(referenceNeutral.ok()) << referenceNeutral.error().message;
+  const std::vector<bool> mask = fidelity::modelMask(*referenceNone);  // the background is off: black
+
+  const auto start = std::chrono::steady_clock::now();
+  const VkExtent2D extent{referenceNone->width, referenceNone->height};
+  auto renderer = fidelity::ModelRenderer::create(*suite.context, none->model, *suite.environment, extent);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  auto ownRenderer = fidelity::ModelRenderer::create(*suite.context, none->model, *suite.environment, extent,
+                                                     {.sampleViewerFiltering = false});
+  ASSERT_TRUE(ownRenderer.ok()) << ownRenderer.error().message;
+  const renderer::RenderSettings noneSettings = fidelity::referenceSettings(*none, shared::kTonemapNone);
+  const output::ReadbackImage oursNone = (*renderer)->render(none->camera, noneSettings);
+  const output::ReadbackImage oursNeutral =
+      (*renderer)->render(neutral->camera, fidelity::referenceSettings(*neutral, shared::kTonemapKhronosPbrNeutral));
+  renderer::RenderSettings singleScatterSettings = noneSettings;
+  singleScatterSettings.multiScatter = false;
+  const output::ReadbackImage oursSingleScatter = (*renderer)->render(none->camera, singleScatterSettings);
+  const output::ReadbackImage own = (*ownRenderer)->render(none->camera, noneSettings);
+
+  ModelResult result;
+  result.model = model;
+  result.renderSeconds = secondsSince(start);
+  const fidelity::LinearImage linearReference = fidelity::decodeGamma(*referenceNone);
+  result.none = fidelity::compareLinear(fidelity::decodeGamma(oursNone), linearReference, mask);
+  result.background.psnr = std::numeric_limits<double>::quiet_NaN();  // no background in the reference
+  result.neutral = fidelity::compareLinear(fidelity::decodeGamma(oursNeutral), fidelity::decodeGamma(*referenceNeutral),
+                                           mask);
+  result.singleScatter = fidelity::compareLinear(fidelity::decodeGamma(oursSingleScatter), linearReference, mask);
+  suite.results[model] = result;
+  const double ownPsnr = fidelity::compareLinear(fidelity::decodeGamma(own), linearReference, mask).psnr;
+  std::printf("[fidelity] %s: the viewer's filtering %.2f dB, Salamander's default filtering %.2f dB\n", model.c_str(),
+              result.none.psnr, ownPsnr);
+
+  const output::ReadbackImage panels = fidelity::sideBySide(
+      {fidelity::halfSize(*referenceNone), fidelity::halfSize(own), fidelity::halfSize(oursNone)}, 4);
+  for (const std::filesystem::path& directory : {outputDirectory() / "fidelity", docsDirectory()}) {
+    if (directory.empty()) continue;
+    std::filesystem::create_directories(directory);
+    writeImage(directory / (model + ".png"), strip(*referenceNone, oursNone, mask));
+    writeImage(directory / ("difference_filtering_" + model + ".png"), panels);
+  }
+  writeImage(outputDirectory() / "fidelity" / "full" / (model + "_none.png"), oursNone);
+
+  ASSERT_GT(result.none.pixels, 0u) << "the reference mask is empty";
+  EXPECT_GE(result.none.psnr, fidelity::kPassPsnr)
+      << model << ", tone mapping none: MAE " << result.none.meanAbsoluteError << ", worst 1% "
+      << result.none.worstPercentError << "; reproduce with: salamander " << none->model.string()
+      << " --headless --size 512x512 --env venice_sunset_1k.hdr --tonemap none --sample-viewer --camera \""
+      << fidelity::cameraArgument(none->camera) << "\"";
+  EXPECT_GE(result.neutral.psnr, fidelity::kPassPsnr)
+      << model << ", Khronos PBR Neutral: MAE " << result.neutral.meanAbsoluteError << ", worst 1% "
+      << result.neutral.worstPercentError;
+  EXPECT_GT(result.none.psnr, ownPsnr + 1.0) << "the viewer's filtering does not move the image towards the viewer's";
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityProjectModel, ::testing::ValuesIn(fidelity::projectModelNames()),
+                         [](const ::testing::TestParamInfo<std::string>& parameter) { return parameter.param; });
 
 // The baked maps against the viewer's own filtered maps (face means from the reference's iblCheck): checks
 // orientation, the roughness of every mip and the filtering in one go, independently of any model.

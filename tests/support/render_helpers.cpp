@@ -21,9 +21,10 @@ passes::EnvironmentSettings fastEnvironmentSettings() {
 }
 
 TestRender prepareRender(gpu::GpuContext& context, const scene::CpuScene& scene, const scene::HdrImage& panorama,
-                         VkExtent2D extent, VkFormat format, const passes::EnvironmentSettings& environment) {
+                         VkExtent2D extent, VkFormat format, const passes::EnvironmentSettings& environment,
+                         const upload::UploadOptions& upload) {
   TestRender render;
-  auto gpuScene = upload::GpuScene::upload(context, scene);
+  auto gpuScene = upload::GpuScene::upload(context, scene, upload);
   EXPECT_TRUE(gpuScene.ok()) << (gpuScene.ok() ? "" : gpuScene.error().message);
   if (!gpuScene) return render;
   render.scene = std::make_unique<upload::GpuScene>(std::move(gpuScene).value());

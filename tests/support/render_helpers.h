@@ -13,6 +13,7 @@
 #include "renderer/camera.h"
 #include "scene/cpu_scene.h"
 #include "scene/hdr_image.h"
+#include "upload/gpu_scene.h"
 
 namespace salamander::test {
 
@@ -29,7 +30,8 @@ struct TestRender {
 // Uploads `scene`, bakes `panorama`, creates a session. Fails the current test (ASSERT) on error.
 TestRender prepareRender(gpu::GpuContext& context, const scene::CpuScene& scene, const scene::HdrImage& panorama,
                          VkExtent2D extent, VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT,
-                         const passes::EnvironmentSettings& environment = fastEnvironmentSettings());
+                         const passes::EnvironmentSettings& environment = fastEnvironmentSettings(),
+                         const upload::UploadOptions& upload = {});
 
 // The procedural sky most tests light their scenes with (sun towards (0.4, 0.6, 0.5)).
 scene::HdrImage testSky();
