@@ -3,12 +3,14 @@
 // without sampler, written as a glTF file and loaded through the real loader, renders what OpenGL's
 // definitions give (upload/material_samplers.h), through both G-buffer paths (the rasterized one's
 // explicit gradients and the visibility resolve's analytic ones), magnified 2x (lambda -1), minified 4x
-// (lambda 2) and minified 2^1.3 x (lambda 1.3: MIPMAP_NEAREST picks level 1, MIPMAP_LINEAR mixes levels
-// 1 and 2 by 0.3). And with the Sample Viewer's convention, what that convention says the viewer renders.
+// (lambda 2), minified 2^1.3 x (lambda 1.3: MIPMAP_NEAREST picks level 1, MIPMAP_LINEAR mixes levels 1 and
+// 2 by 0.3) and stretched 4:1 (also rotated 90 degrees) and 32:1 (lambda 2 and 5 from the major axis). And
+// with the Sample Viewer's convention, what that convention says the viewer renders (its anisotropic taps
+// on the stretched footprints).
 //
 // Setup: each sampler's plane (8 x 8 m, uv 0..1) fills a 64 x 64 image seen straight down, so a pixel
-// centre (x + 1/2, y + 1/2) sees uv ((x + 1/2) / 64, (y + 1/2) / 64); KHR_texture_transform (scale s,
-// offset) then makes s texels of the 64 x 64 texture per pixel in both directions: rho = s exactly. The
+// centre (x + 1/2, y + 1/2) sees uv ((x + 1/2) / 64, (y + 1/2) / 64); KHR_texture_transform (scale, rotation,
+// offset) then gives every pixel the same known footprint in texels of the 64 x 64 texture (Scale). The
 // texture is hashed noise (every texel, channel and mip level differs), its mips the chain the loader
 // makes (scene/mip_chain.h, tested on its own). The --view albedo debug view outputs the G-buffer's
 // base colour (no lighting). Expected values follow from GL's formulas here, in linear light; a pixel
@@ -82,19 +84,32 @@ std::vector<Combination> allCombinations() {
   return combinations;
 }
 
+// A KHR_texture_transform: scale (x, y), rotation 0 or 90 degrees, offset. The transform is
+// uv' = offset + R * (x u, y v) with R (90 degrees) taking (a, b) to (b, -a) (the extension's rotation, as
+// the loader's unit test checks), so a pixel's gradients in texels are (x, 0) and (0, y), or rotated
+// (0, -x) along the image's x and (y, 0) along its y: rho = max(x, y) either way.
 struct Scale {
-  double x;             // texels per pixel along the image's x (u) ...
-  double y;             // ... and y (v): rho = max(x, y)
+  double x;
+  double y;
+  bool rotated;
   double offsetTexels;  // keeps the exact scales' sample points off texel boundaries
   const char* name;
+  [[nodiscard]] glm::dvec2 gradientX() const { return rotated ? glm::dvec2(0.0, -x) : glm::dvec2(x, 0.0); }
+  [[nodiscard]] glm::dvec2 gradientY() const { return rotated ? glm::dvec2(y, 0.0) : glm::dvec2(0.0, y); }
+  [[nodiscard]] glm::dvec2 uvAt(std::uint32_t pixelX, std::uint32_t pixelY) const {  // at the pixel's centre
+    const glm::dvec2 texels = gradientX() * (pixelX + 0.5) + gradientY() * (pixelY + 0.5) + offsetTexels;
+    return texels / static_cast<double>(kTextureSize);
+  }
 };
-// The last two stretch the footprint 4:1 and 32:1, where the viewer's anisotropic filter differs from GL's
-// isotropic one (4 taps at lambda 0; 16 taps, its maximum, at lambda 1).
-const std::array<Scale, 5> kScales = {{{0.5, 0.5, 0.1, "magnified 2x"},
-                                       {4.0, 4.0, 0.3, "minified 4x"},
-                                       {std::exp2(1.3), std::exp2(1.3), 0.3, "minified 2^1.3x"},
-                                       {4.0, 1.0, 0.3, "stretched 4:1"},
-                                       {32.0, 1.0, 0.3, "stretched 32:1"}}};
+// The last three stretch the footprint 4:1 and 32:1, where the viewer's anisotropic filter differs from GL's
+// isotropic one (4 taps at lambda 0; 16 taps, its maximum, at lambda 1), the last one rotated: its major
+// axis runs along v.
+const std::array<Scale, 6> kScales = {{{0.5, 0.5, false, 0.1, "magnified 2x"},
+                                       {4.0, 4.0, false, 0.3, "minified 4x"},
+                                       {std::exp2(1.3), std::exp2(1.3), false, 0.3, "minified 2^1.3x"},
+                                       {4.0, 1.0, false, 0.3, "stretched 4:1"},
+                                       {32.0, 1.0, false, 0.3, "stretched 32:1"},
+                                       {4.0, 1.0, true, 0.3, "stretched 4:1, rotated 90 degrees"}}};
 
 // What GL does with a combination: missing filters as the loader's contract says (LINEAR,
 // LINEAR_MIPMAP_LINEAR); `viewer`: the Sample Viewer's convention (its anisotropic, hence bilinear,
@@ -201,7 +216,7 @@ glm::dvec3 expectedAnisotropic(const std::vector<Level>& levels, const Scale& sc
   const double major = std::max(scale.x, scale.y);
   const double anisotropy = std::min(major * major / (scale.x * scale.y), 16.0);
   const int taps = static_cast<int>(std::nearbyint(anisotropy));
-  const glm::dvec2 axis = scale.x >= scale.y ? glm::dvec2(scale.x / kTextureSize, 0.0) : glm::dvec2(0.0, scale.y / kTextureSize);
+  const glm::dvec2 axis = (scale.x >= scale.y ? scale.gradientX() : scale.gradientY()) / static_cast<double>(kTextureSize);
   const Filtering trilinear{.magNearest = false, .minNearest = false, .mipmaps = true, .mipLinear = true};
   glm::dvec3 sum(0.0);
   for (int tap = 0; tap < taps; ++tap) {
@@ -221,8 +236,9 @@ std::vector<glm::dvec3> expectedImage(const std::vector<Level>& levels, const Fi
   const double shift = 0.02 / kTextureSize;
   for (std::uint32_t y = 0; y < kImageSize; ++y) {
     for (std::uint32_t x = 0; x < kImageSize; ++x) {
-      const double u = scale.x * (x + 0.5) / kImageSize + scale.offsetTexels / kTextureSize;
-      const double v = scale.y * (y + 0.5) / kImageSize + scale.offsetTexels / kTextureSize;
+      const glm::dvec2 uv = scale.uvAt(x, y);
+      const double u = uv.x;
+      const double v = uv.y;
       auto codes = [&](double atU, double atV) {
         return filtering.viewerAnisotropic ? expectedAnisotropic(levels, scale, lambdaError, atU, atV)
                                            : expectedTexel(levels, filtering, lambda, atU, atV);
@@ -316,6 +332,7 @@ std::filesystem::path writeScene(const std::vector<Combination>& combinations) {
     textures.push_back(texture);
     for (const Scale& scale : kScales) {
       const json transform = {{"scale", {scale.x, scale.y}},
+                              {"rotation", scale.rotated ? 1.5707963267948966 : 0.0},
                               {"offset", {scale.offsetTexels / kTextureSize, scale.offsetTexels / kTextureSize}}};
       materials.push_back({{"pbrMetallicRoughness",
                             {{"baseColorTexture", {{"index", textureIndex}, {"extensions", {{"KHR_texture_transform", transform}}}}},
@@ -386,6 +403,12 @@ class TextureFilterTest : public GpuTest {
           }
         }
         const std::size_t node = combinationIndex * kScales.size() + scaleIndex;
+        // Salamander's own convention turns on the hardware's anisotropic filtering where the device has it
+        // (not lavapipe), which is implementation-defined on elongated footprints: nothing to compare with.
+        const bool hardwareAnisotropy = !viewer && !context().capabilities().isLavapipe &&
+                                        context().capabilities().samplerAnisotropy && filtering.mipmaps &&
+                                        !filtering.minNearest;
+        if (hardwareAnisotropy && scale.x != scale.y) continue;
         for (const renderer::GBufferPath path : {renderer::GBufferPath::Raster, renderer::GBufferPath::Visibility}) {
           if (path == renderer::GBufferPath::Visibility && !visibility) continue;
           const std::string what = fmt::format("{}, {}, {} path{}", combination.name(), scale.name,
