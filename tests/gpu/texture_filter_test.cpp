@@ -284,8 +284,7 @@ Comparison compare(const std::vector<glm::dvec3>& low, const std::vector<glm::dv
 std::filesystem::path writeScene(const std::vector<Combination>& combinations) {
   const std::filesystem::path folder = outputDirectory() / "texture_filters";
   std::filesystem::create_directories(folder);
-  const std::vector<std::uint8_t> texture = noiseTexture();
-  EXPECT_TRUE(output::writePng(folder / "noise.png", kTextureSize, kTextureSize, texture).ok());
+  EXPECT_TRUE(output::writePng(folder / "noise.png", kTextureSize, kTextureSize, noiseTexture()).ok());
 
   // One plane facing +Y: positions, normals, uvs, indices.
   const float h = kPlaneHalfSize;
