@@ -1,5 +1,6 @@
 #include "scene/cpu_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -167,7 +168,17 @@ bool validateScene(const CpuScene& scene, std::string* problem) {
       }
     }
     if (!finite(node.world)) return fail(problem, fmt::format("node {}: non-finite world transform", index));
+    if (node.parent != -1) {
+      if (node.parent < 0 || static_cast<std::size_t>(node.parent) >= scene.nodes.size()) {
+        return fail(problem, fmt::format("node {}: parent {} out of range", index, node.parent));
+      }
+      const std::vector<int>& siblings = scene.nodes[static_cast<std::size_t>(node.parent)].children;
+      if (std::find(siblings.begin(), siblings.end(), static_cast<int>(index)) == siblings.end()) {
+        return fail(problem, fmt::format("node {}: parent {} does not list it as a child", index, node.parent));
+      }
+    }
   }
+  if (!validateAnimations(scene.animations, scene.nodes.size(), problem)) return false;
   for (const int root : scene.rootNodes) {
     if (root < 0 || static_cast<std::size_t>(root) >= scene.nodes.size()) {
       return fail(problem, fmt::format("root node {} out of range", root));

@@ -2,6 +2,7 @@
 // upload. This module never includes Vulkan. Invariants (established by every producer, checked by
 // validateScene): every index is < the primitive's vertexCount; every material/texture/image/sampler
 // index is -1 or in range; positions, lights and transforms are finite; instances are flattened in world space;
+// a node's parent is -1 or the node that lists it as a child; animations satisfy validateAnimations;
 // an image's mip chains are empty or of its chain's size; an image's pixels are in memory (rgba8 of its
 // size) or on disk (cachedPixels of its size, rgba8 and mipChains empty), never both.
 #pragma once
@@ -14,6 +15,7 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/animation.h"
 #include "shared/scene_types.h"
 
 namespace salamander::scene {
@@ -161,10 +163,16 @@ struct Mesh {
   std::vector<Primitive> primitives;
 };
 
+// A node of the hierarchy. `local` is always the node's current local matrix: transform.matrix() for a
+// node given by TRS (an animation changes transform and local together, scene/scene_animation.h), or the
+// file's matrix, which glTF does not let animations target (hasMatrix; transform is then the identity).
 struct Node {
   std::string name;
   glm::mat4 local{1.0f};
   glm::mat4 world{1.0f};
+  NodeTransform transform;  // the rest pose as the file gives it (TRS); unused when hasMatrix
+  bool hasMatrix = false;
+  int parent = -1;  // -1 for a root of the forest
   int mesh = -1;
   int camera = -1;
   int light = -1;
@@ -177,6 +185,9 @@ struct MeshInstance {
   int node = -1;
   glm::mat4 world{1.0f};
   bool mirrored = false;  // determinant of world < 0: front faces wind the other way
+  // The node has a skin. Skinning is not implemented yet (issue 14): the mesh stays in its rest pose at the
+  // node's load-time world matrix, which animations leave alone.
+  bool skinned = false;
 };
 
 enum class LightType : std::uint8_t { Directional, Point, Spot };
@@ -223,7 +234,8 @@ struct CpuScene {
   std::vector<MeshInstance> instances;
   std::vector<Light> lights;
   std::vector<Camera> cameras;
-  Bounds bounds;  // world space, over all instances
+  std::vector<Animation> animations;  // channels index `nodes`
+  Bounds bounds;  // world space, over all instances (of the current pose)
   LoadTimings timings;
   std::vector<std::string> warnings;
 

@@ -216,6 +216,10 @@ Status loadMaterials(const tinygltf::Model& model, CpuScene& scene, Warnings& wa
 // --- nodes (gltf_nodes.cpp): node hierarchy, world matrices, instances, cameras, lights, bounds.
 Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, Warnings& warnings);
 
+// --- animations (gltf_animation.cpp): CpuScene::animations, after loadNodes (channels are checked against
+// the nodes). Also warns once that skins and morph targets are not applied yet (issue 14).
+Status loadAnimations(const tinygltf::Model& model, CpuScene& scene, Warnings& warnings);
+
 // --- images (gltf_images.cpp)
 
 // tinygltf::LoadImageDataFunction that keeps the encoded bytes instead of decoding them.

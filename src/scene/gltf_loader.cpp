@@ -267,6 +267,7 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   if (auto status = loadNodes(model, options.sceneIndex, scene, warnings); !status.ok()) {
     return withFile(status.error());
   }
+  if (auto status = loadAnimations(model, scene, warnings); !status.ok()) return withFile(status.error());
   scene.timings.processMs = materialsMs + millisecondsSince(processStart);
   scene.timings.decodeMs = decoder.finish(scene.images, warnings);
   const TextureCacheStatistics& cacheStatistics = decoder.cacheStatistics();
@@ -277,9 +278,9 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
   if (!validateScene(scene, &problem)) return makeError("{}: the loaded scene is inconsistent: {}", file, problem);
 
   log::info("{}: {} meshes, {} primitives, {} instances, {} triangles, {} images ({} from the texture cache), "
-            "{} lights (parse {:.1f} ms, decode {:.1f} ms, process {:.1f} ms)",
+            "{} lights, {} animations (parse {:.1f} ms, decode {:.1f} ms, process {:.1f} ms)",
             file, scene.meshes.size(), scene.primitiveCount(), scene.instances.size(), scene.triangleCount(),
-            scene.images.size(), cacheStatistics.hits, scene.lights.size(), scene.timings.parseMs,
+            scene.images.size(), cacheStatistics.hits, scene.lights.size(), scene.animations.size(), scene.timings.parseMs,
             scene.timings.decodeMs, scene.timings.processMs);
   return scene;
 }

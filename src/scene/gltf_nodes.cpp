@@ -30,14 +30,22 @@ std::string nodeName(const tinygltf::Model& model, int index) {
   return fmt::format("node {} '{}'", index, model.nodes[static_cast<std::size_t>(index)].name);
 }
 
-Result<glm::mat4> localMatrix(const tinygltf::Node& node, const std::string& what) {
-  glm::mat4 local(1.0f);
+// A node's local transform: its matrix (hasMatrix) or its TRS, checked.
+struct LocalTransform {
+  glm::mat4 matrix{1.0f};
+  NodeTransform transform;
+  bool hasMatrix = false;
+};
+
+Result<LocalTransform> localTransform(const tinygltf::Node& node, const std::string& what) {
+  LocalTransform local;
   if (!node.matrix.empty()) {
     if (node.matrix.size() != 16) return makeError("{}: matrix has {} values, not 16", what, node.matrix.size());
+    local.hasMatrix = true;
     for (int column = 0; column < 4; ++column) {
       for (int row = 0; row < 4; ++row) {
         // glTF matrices are column-major, like glm's.
-        local[column][row] = static_cast<float>(node.matrix[static_cast<std::size_t>(column * 4 + row)]);
+        local.matrix[column][row] = static_cast<float>(node.matrix[static_cast<std::size_t>(column * 4 + row)]);
       }
     }
   } else {
@@ -50,23 +58,21 @@ Result<glm::mat4> localMatrix(const tinygltf::Node& node, const std::string& wha
     if (!node.scale.empty() && node.scale.size() != 3) {
       return makeError("{}: scale has {} values, not 3", what, node.scale.size());
     }
-    glm::vec3 translation(0.0f), scale(1.0f);
-    glm::quat rotation(1.0f, 0.0f, 0.0f, 0.0f);
+    NodeTransform& transform = local.transform;
     if (!node.translation.empty()) {
-      translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
+      transform.translation = glm::vec3(node.translation[0], node.translation[1], node.translation[2]);
     }
     if (!node.rotation.empty()) {
       // glTF stores x, y, z, w; glm's constructor takes w first.
-      rotation = glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
-                           static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
-      const float length = glm::length(rotation);
-      if (length > 0.0f && std::isfinite(length)) rotation /= length;
+      transform.rotation = glm::quat(static_cast<float>(node.rotation[3]), static_cast<float>(node.rotation[0]),
+                                     static_cast<float>(node.rotation[1]), static_cast<float>(node.rotation[2]));
+      const float length = glm::length(transform.rotation);
+      if (length > 0.0f && std::isfinite(length)) transform.rotation /= length;
     }
-    if (!node.scale.empty()) scale = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
-    local = glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) *
-            glm::scale(glm::mat4(1.0f), scale);
+    if (!node.scale.empty()) transform.scale = glm::vec3(node.scale[0], node.scale[1], node.scale[2]);
+    local.matrix = transform.matrix();
   }
-  if (!finite(local)) return makeError("{}: transform is not finite", what);
+  if (!finite(local.matrix)) return makeError("{}: transform is not finite", what);
   return local;
 }
 
@@ -178,9 +184,11 @@ Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, 
     const std::string what = nodeName(model, index);
     Node& node = scene.nodes[static_cast<std::size_t>(index)];
     node.name = source.name.empty() ? fmt::format("node {}", index) : source.name;
-    auto local = localMatrix(source, what);
+    auto local = localTransform(source, what);
     if (!local.ok()) return local.error();
-    node.local = local.value();
+    node.local = local->matrix;
+    node.transform = local->transform;
+    node.hasMatrix = local->hasMatrix;
     if (source.mesh < -1 || source.mesh >= static_cast<int>(model.meshes.size())) {
       return makeError("{}: mesh {} does not exist ({} meshes)", what, source.mesh, model.meshes.size());
     }
@@ -202,6 +210,7 @@ Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, 
                          nodeName(model, child), parent, index);
       }
       parent = index;
+      scene.nodes[static_cast<std::size_t>(child)].parent = index;
       node.children.push_back(child);
     }
   }
@@ -277,6 +286,7 @@ Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, 
       instance.node = index;
       instance.world = world;
       instance.mirrored = glm::determinant(world) < 0.0f;
+      instance.skinned = model.nodes[static_cast<std::size_t>(index)].skin >= 0;
       scene.instances.push_back(instance);
     }
     const int sourceCamera = model.nodes[static_cast<std::size_t>(index)].camera;

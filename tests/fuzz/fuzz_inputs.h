@@ -18,6 +18,7 @@
 
 #include "scene/gltf_loader.h"
 #include "scene/hdr_image.h"
+#include "scene/scene_animation.h"
 
 namespace salamander::fuzz {
 
@@ -82,6 +83,23 @@ inline std::string checkGltfScene(const Result<scene::CpuScene>& result, const s
   for (const scene::Vertex& vertex : loaded.vertices) {
     if (!std::isfinite(vertex.position.x) || !std::isfinite(vertex.position.y) || !std::isfinite(vertex.position.z)) {
       return "a loaded vertex position is not finite";
+    }
+  }
+  // Every animation played at a few times, before, inside and past the keys (the sanitizers watch; extreme
+  // finite keyframes may give non-finite matrices, which is not a contract violation).
+  if (!loaded.animations.empty()) {
+    scene::CpuScene posed;
+    posed.meshes = loaded.meshes;
+    posed.nodes = loaded.nodes;
+    posed.instances = loaded.instances;
+    posed.animations = loaded.animations;
+    posed.bounds = loaded.bounds;
+    auto all = scene::selectAnimations(posed.animations, "all");
+    if (!all.ok()) return "--animation all failed: " + all.error().message;
+    scene::SceneAnimator animator = scene::SceneAnimator::create(posed, *all);
+    for (const double seconds : {-1.0, 0.0, 0.37, 1.0, 1e3}) animator.apply(posed, seconds);
+    if (posed.nodes.size() != loaded.nodes.size() || posed.instances.size() != loaded.instances.size()) {
+      return "animating changed the hierarchy";
     }
   }
   return {};

@@ -7,6 +7,7 @@ result. scripts/fuzz.sh adds the small real files of ../shared/assets on top whe
 """
 import base64
 import json
+import math
 import os
 import struct
 import zlib
@@ -223,6 +224,82 @@ meshopt = {
     ],
 }
 write("gltf", "meshopt_triangle.glb", glb(meshopt, compressed))
+
+
+# --- Animated glTF (issue 14): one file per interpolation mode, each animating translation, rotation and
+# scale of a node whose child holds the triangle; the CUBICSPLINE one as .glb, with a weights channel on a
+# morphed mesh and a channel on a matrix node (both parsed; the latter ignored with a warning).
+def animated(interpolation, keys):
+    times = [0.25 * key for key in range(keys)]
+    per_key = 3 if interpolation == "CUBICSPLINE" else 1
+
+    def values(width, value_of):
+        out = []
+        for key in range(keys):
+            value = value_of(key)
+            if per_key == 3:
+                out += [0.5] * width + value + [-0.5] * width  # in-tangent, value, out-tangent
+            else:
+                out += value
+        return out
+
+    translation = values(3, lambda key: [0.5 * key, 0.25 * key * key, 0.0])
+    half_angles = [0.3 * key for key in range(keys)]
+    rotation = values(4, lambda key: [0.0, math.sin(half_angles[key]), 0.0, math.cos(half_angles[key])])
+    scale = values(3, lambda key: [1.0 + 0.5 * key, 1.0, 1.0 - 0.25 * key])
+    extra = (struct.pack("<%df" % len(times), *times) + struct.pack("<%df" % len(translation), *translation) +
+             struct.pack("<%df" % len(rotation), *rotation) + struct.pack("<%df" % len(scale), *scale))
+    document = triangle()
+    base = len(binary)
+    offsets = [base, base + 4 * len(times), base + 4 * (len(times) + len(translation)),
+               base + 4 * (len(times) + len(translation) + len(rotation))]
+    lengths = [4 * len(times), 4 * len(translation), 4 * len(rotation), 4 * len(scale)]
+    for offset, length in zip(offsets, lengths):
+        document["bufferViews"].append({"buffer": 0, "byteOffset": offset, "byteLength": length})
+    document["accessors"] += [
+        {"bufferView": 3, "componentType": 5126, "count": keys, "type": "SCALAR", "min": [times[0]], "max": [times[-1]]},
+        {"bufferView": 4, "componentType": 5126, "count": keys * per_key, "type": "VEC3"},
+        {"bufferView": 5, "componentType": 5126, "count": keys * per_key, "type": "VEC4"},
+        {"bufferView": 6, "componentType": 5126, "count": keys * per_key, "type": "VEC3"},
+    ]
+    document["buffers"][0]["byteLength"] = len(binary) + len(extra)
+    document["nodes"] = [{"name": "mover", "children": [1], "translation": [0, 0, -1]}, {"mesh": 0, "scale": [1, 1, 1]}]
+    document["animations"] = [{"name": interpolation.lower(), "samplers": [
+        {"input": 3, "output": 4, "interpolation": interpolation},
+        {"input": 3, "output": 5, "interpolation": interpolation},
+        {"input": 3, "output": 6, "interpolation": interpolation},
+    ], "channels": [
+        {"sampler": 0, "target": {"node": 0, "path": "translation"}},
+        {"sampler": 1, "target": {"node": 0, "path": "rotation"}},
+        {"sampler": 2, "target": {"node": 1, "path": "scale"}},
+    ]}]
+    return document, binary + extra
+
+
+step, step_binary = animated("STEP", 4)
+step["buffers"][0]["uri"] = data_uri("application/octet-stream", step_binary)
+write("gltf", "animated_step.gltf", json.dumps(step, indent=1))
+linear, linear_binary = animated("LINEAR", 3)
+linear["buffers"][0]["uri"] = data_uri("application/octet-stream", linear_binary)
+write("gltf", "animated_linear.gltf", json.dumps(linear, indent=1))
+cubic, cubic_binary = animated("CUBICSPLINE", 3)
+# Two morph targets (displacing the positions) animated by a weights channel over the same keys:
+# 3 keys x 3 (CUBICSPLINE) x 2 targets = 18 scalars.
+weights = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0] * 3
+weights_offset = len(cubic_binary)
+cubic_binary += struct.pack("<18f", *weights)
+cubic["bufferViews"].append({"buffer": 0, "byteOffset": weights_offset, "byteLength": 72})
+cubic["accessors"].append({"bufferView": 7, "componentType": 5126, "count": 18, "type": "SCALAR"})
+cubic["meshes"][0]["primitives"][0]["targets"] = [{"POSITION": 0}, {"POSITION": 0}]
+cubic["meshes"][0]["weights"] = [0.0, 0.0]
+cubic["nodes"].append({"name": "fixed", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2, 0, 0, 1]})
+cubic["scenes"][0]["nodes"].append(2)
+cubic["animations"][0]["samplers"].append({"input": 3, "output": 7, "interpolation": "CUBICSPLINE"})
+cubic["animations"][0]["channels"] += [{"sampler": 3, "target": {"node": 1, "path": "weights"}},
+                                       {"sampler": 0, "target": {"node": 2, "path": "translation"}}]
+cubic["buffers"][0]["byteLength"] = len(cubic_binary)
+write("gltf", "animated_cubicspline_morph.glb", glb(cubic, cubic_binary))
+
 
 # --- Radiance .hdr: flat (width < 8) and new-style run-length scanlines.
 def rle_scanline(pixels):
