@@ -5,6 +5,7 @@
 // thread time per frame (what the CPU spent, without waits). Table on stdout; with --stats FILE.json the
 // report JSON at FILE.json and Google Benchmark JSON at FILE.benchmark.json (app/bench_report.h).
 // bench/run_gpu_bench.sh runs the configurations docs/PERF.md records.
+#include <functional>
 #include <time.h>
 
 #include <cmath>
@@ -27,12 +28,6 @@ double threadCpuMilliseconds() {
   timespec time{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &time);
   return static_cast<double>(time.tv_sec) * 1e3 + static_cast<double>(time.tv_nsec) * 1e-6;
-}
-
-Result<renderer::CameraState> benchCamera(const Options& options, const scene::CpuScene& scene) {
-  if (!options.camera.empty()) return renderer::parseCamera(options.camera, scene);
-  if (!scene.cameras.empty()) return renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
-  return renderer::frameBounds(scene.bounds, glm::radians(45.0f));
 }
 
 // Deterministic: with a camera (--camera or the scene's) a slow +-0.05 rad sway of the view direction
@@ -81,7 +76,7 @@ int runBench(gpu::GpuContext& context, const Options& options) {
     log::error("{}", scene.error().message);
     return 1;
   }
-  auto camera = benchCamera(options, (*scene)->cpu);
+  auto camera = initialCamera(options, **scene);
   if (!camera) {
     log::error("{}", camera.error().message);
     return 1;
@@ -103,13 +98,21 @@ int runBench(gpu::GpuContext& context, const Options& options) {
   const bool orbit = options.camera.empty() && (*scene)->cpu.cameras.empty();
   const renderer::CameraState base = *camera;
   auto cameraAt = [&](std::uint32_t frame) { return cameraOnPath(base, orbit, frame, frames); };
-  if (options.warmupFrames > 0) headless.render(options.warmupFrames, cameraAt, settings);
+  // Animated scenes play on a deterministic 60 Hz clock from --time (warm-up frames included); the CPU pose
+  // evaluation counts towards the frame's CPU time.
+  LoadedScene& loaded = **scene;
+  std::uint32_t framesPlayed = 0;
+  const std::function<void(std::uint32_t)> animate = [&](std::uint32_t) {
+    loaded.setAnimationTime(options.animationTime + options.animationSpeed * (framesPlayed++) / 60.0);
+  };
+  const std::function<void(std::uint32_t)> beforeFrame = loaded.animator.moves() ? animate : nullptr;
+  if (options.warmupFrames > 0) headless.render(options.warmupFrames, cameraAt, settings, beforeFrame);
   // Timestamps are collected when a frame slot comes round again, so the measured statistics hold the
   // last framesInFlight warm-up frames (warm already; the very last one also has the readback passes)
   // and all but the last framesInFlight measured frames.
   headless.statistics().clear();
   const double cpuStart = threadCpuMilliseconds();
-  headless.render(frames, cameraAt, settings);
+  headless.render(frames, cameraAt, settings, beforeFrame);
   const double cpuThreadMsPerFrame = (threadCpuMilliseconds() - cpuStart) / static_cast<double>(frames);
 
   const char* lighting = settings.lighting == renderer::LightingPath::Compute ? "compute" : "fragment";

@@ -52,6 +52,7 @@ Examples:
   salamander DamagedHelmet.glb --env venice_sunset_1k.hdr
   salamander Sponza.gltf --headless --size 1920x1080 --frames 8 --out sponza.png --stats sponza.json
   salamander model.glb --headless --camera "eye=0,1,3;target=0,0,0;fov=45" --tonemap none --sun off
+  salamander InterpolationTest.glb --headless --animation all --time 0.9 --out pose.png
   salamander --view normal --headless --out normals.png
   salamander ibl --env studio.hdr --out ibl/
   salamander bench Sponza-bench.gltf --camera BenchCamera --size 3840x2160 --lights 1024 --lighting compute
@@ -125,6 +126,14 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
                      "its texture filtering (linear minification on mipmapped samplers; see docs/FIDELITY.md)");
     command.add_option("--shadow-resolution", options.shadowResolution, "shadow cascade size in texels (default 2048)");
     command.add_option("--env-size", options.environmentSize, "environment cube face size for the IBL bake");
+    command.add_option("--animation", options.animation,
+                       "glTF animations to play: all (default), none, an animation's NAME, or INDEX[,INDEX...]; each "
+                       "loops at its own duration, like the Khronos Sample Viewer");
+    command.add_option("--time", options.animationTime,
+                       "animation time in seconds: headless and bench render the pose at exactly this time (default "
+                       "0; bench then advances 1/60 s a frame), the window starts its clock there");
+    command.add_option("--animation-speed", options.animationSpeed,
+                       "window and bench: animation seconds per second of the frame clock (default 1; 0 holds the pose)");
     // Hidden (empty group): forces GPU memory exhaustion for the reliability tests.
     command.add_option("--memory-cap-mb", options.memoryCapMegabytes, "cap the GPU allocator at N MiB")->group("");
   };
@@ -201,6 +210,13 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   if (!std::isfinite(options.settings.exposureEv) || std::abs(options.settings.exposureEv) > 30.0f) {
     return fail("--exposure: expected a finite EV within +-30");
   }
+  if (!std::isfinite(options.animationTime) || std::abs(options.animationTime) > 1e6) {
+    return fail("--time: expected a finite number of seconds within +-1e6");
+  }
+  if (!std::isfinite(options.animationSpeed) || std::abs(options.animationSpeed) > 1000.0) {
+    return fail("--animation-speed: expected a finite factor within +-1000");
+  }
+  if (options.animation.empty()) return fail("--animation: expected all, none, a name or indices");
   if (options.shadowResolution < 64 || options.shadowResolution > 8192) return fail("--shadow-resolution: 64..8192");
   if (options.extraLights > 8000) return fail("--lights: at most 8000");
   if (options.memoryCapMegabytes > (1u << 24)) return fail("--memory-cap-mb: at most 16777216");

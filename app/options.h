@@ -42,6 +42,11 @@ struct Options {
   std::uint32_t shadowResolution = 2048;
   std::uint32_t environmentSize = 0;  // 0: default bake settings
   std::uint64_t memoryCapMegabytes = 0;  // hidden test option --memory-cap-mb: the allocator refuses beyond it
+  // Animation (issue 14): which animations play (scene::selectAnimations), the pose's time in seconds
+  // (headless: exactly this time; window: where the clock starts) and the window clock's speed.
+  std::string animation = "all";
+  double animationTime = 0.0;
+  double animationSpeed = 1.0;
 };
 
 // Parses argv. Returns nullopt after printing help/version (exit 0) or an error (exitCode set non-zero).

@@ -29,6 +29,12 @@ std::string formatReport(const RunReport& report) {
                       statistics.materials, statistics.textures, report.lightCount);
   text += fmt::format("resolution {}x{}, lighting {}, G-buffer {}\n", report.options->width, report.options->height,
                       report.lightingPath, report.gbufferPath);
+  const LoadedScene& loaded = *report.scene;
+  if (!loaded.cpu.animations.empty()) {
+    text += fmt::format("animation: {} of {} animations playing, {} animated nodes, {} moving draws, at {:.3f} s\n",
+                        loaded.animator.activeAnimations().size(), loaded.cpu.animations.size(),
+                        loaded.animator.animatedNodeCount(), statistics.movingDraws, loaded.animationTime);
+  }
   text += fmt::format("load: parse {:.0f} ms, decode {:.0f} ms, process {:.0f} ms, upload {:.0f} ms, environment "
                       "{:.0f} ms (cube {:.0f}, irradiance {:.0f}, prefilter {:.0f}, BRDF LUT {:.0f}), total {:.0f} ms\n",
                       times.sceneParseMs, times.sceneDecodeMs, times.sceneProcessMs, times.uploadMs,
@@ -55,6 +61,17 @@ Status writeReportJson(const RunReport& report, const std::string& path) {
                    {"primitives", statistics.primitives}, {"triangles", statistics.triangles},
                    {"materials", statistics.materials},   {"textures", statistics.textures},
                    {"lights", report.lightCount}};
+  const LoadedScene& loaded = *report.scene;
+  nlohmann::json playing = nlohmann::json::array();
+  for (const std::uint32_t index : loaded.animator.activeAnimations()) playing.push_back(index);
+  // Animation (issue 14): what plays, how much of the scene it moves, and the last frame's time.
+  json["animation"] = {{"animations", loaded.cpu.animations.size()},
+                       {"playing", playing},
+                       {"animatedNodes", loaded.animator.animatedNodeCount()},
+                       {"movingInstances", loaded.animator.movingInstances().size()},
+                       {"movingDraws", statistics.movingDraws},
+                       {"duration", loaded.animator.duration()},
+                       {"time", loaded.animationTime}};
   json["loadMs"] = {{"parse", times.sceneParseMs},
                     {"decode", times.sceneDecodeMs},
                     {"process", times.sceneProcessMs},

@@ -15,12 +15,6 @@ namespace salamander::app {
 
 namespace {
 
-Result<renderer::CameraState> initialCamera(const Options& options, const scene::CpuScene& scene) {
-  if (!options.camera.empty()) return renderer::parseCamera(options.camera, scene);
-  if (!scene.cameras.empty()) return renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
-  return renderer::frameBounds(scene.bounds, glm::radians(45.0f));
-}
-
 struct Prepared {
   std::unique_ptr<LoadedScene> scene;
   std::unique_ptr<output::HeadlessSession> session;
@@ -33,7 +27,7 @@ Result<Prepared> prepare(gpu::GpuContext& context, const Options& options) {
   auto scene = loadScene(context, options);
   if (!scene) return scene.error();
   prepared.scene = std::move(scene).value();
-  auto camera = initialCamera(options, prepared.scene->cpu);
+  auto camera = initialCamera(options, *prepared.scene);
   if (!camera) return camera.error();
   prepared.camera = *camera;
   prepared.settings = initialSettings(options, *prepared.scene, context.capabilities());

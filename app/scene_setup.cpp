@@ -35,6 +35,29 @@ passes::EnvironmentSettings environmentSettingsFor(const Options& options, bool 
   return settings;
 }
 
+void LoadedScene::setAnimationTime(double seconds) {
+  animationTime = seconds;
+  if (!animator.moves()) return;
+  animator.apply(cpu, seconds);
+  gpu.updateTransforms(cpu);
+}
+
+Status prepareAnimation(LoadedScene& loaded, const Options& options) {
+  loaded.restBounds = loaded.cpu.bounds;
+  auto selected = scene::selectAnimations(loaded.cpu.animations, options.animation);
+  if (!selected) return makeError("{}: {}", options.scenePath.empty() ? "built-in scene" : options.scenePath,
+                                  selected.error().message);
+  loaded.animator = scene::SceneAnimator::create(loaded.cpu, std::move(selected).value());
+  loaded.animationTime = options.animationTime;
+  loaded.animator.apply(loaded.cpu, options.animationTime);
+  if (!loaded.cpu.animations.empty()) {
+    log::info("animation: {} of {} animations playing, {} animated nodes, {} moving instances, pose at {} s",
+              loaded.animator.activeAnimations().size(), loaded.cpu.animations.size(),
+              loaded.animator.animatedNodeCount(), loaded.animator.movingInstances().size(), options.animationTime);
+  }
+  return success();
+}
+
 Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const Options& options) {
   const auto start = std::chrono::steady_clock::now();
   auto loaded = std::make_unique<LoadedScene>();
@@ -47,7 +70,11 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
   loaded->times.sceneDecodeMs = loaded->cpu.timings.decodeMs;
   loaded->times.sceneProcessMs = loaded->cpu.timings.processMs;
 
-  auto gpu = upload::GpuScene::upload(context, loaded->cpu, {.sampleViewerFiltering = options.sampleViewer});
+  SALAMANDER_TRY(prepareAnimation(*loaded, options));
+
+  auto gpu = upload::GpuScene::upload(context, loaded->cpu,
+                                      {.sampleViewerFiltering = options.sampleViewer,
+                                       .movingInstances = loaded->animator.movingInstances()});
   if (!gpu) return gpu.error();
   loaded->gpu = std::move(gpu).value();
   loaded->times.uploadMs = loaded->gpu.timings.uploadMs;
@@ -63,6 +90,13 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
   loaded->times.environmentBake = loaded->environment.timings;
   loaded->times.totalMs = millisecondsSince(start);
   return loaded;
+}
+
+Result<renderer::CameraState> initialCamera(const Options& options, const LoadedScene& scene) {
+  const scene::Bounds& bounds = scene.restBounds.valid() ? scene.restBounds : scene.cpu.bounds;
+  if (!options.camera.empty()) return renderer::parseCamera(options.camera, scene.cpu);
+  if (!scene.cpu.cameras.empty()) return renderer::fromSceneCamera(scene.cpu.cameras.front(), bounds);
+  return renderer::frameBounds(bounds, glm::radians(45.0f));
 }
 
 renderer::RenderSettings initialSettings(const Options& options, const LoadedScene& scene,

@@ -7,8 +7,10 @@
 #include "app/options.h"
 #include "core/result.h"
 #include "passes/ibl_bake/environment.h"
+#include "renderer/camera.h"
 #include "scene/cpu_scene.h"
 #include "scene/hdr_image.h"
+#include "scene/scene_animation.h"
 #include "upload/gpu_scene.h"
 
 namespace salamander::app {
@@ -24,17 +26,33 @@ struct LoadTimes {
 };
 
 struct LoadedScene {
-  scene::CpuScene cpu;
+  scene::CpuScene cpu;  // posed at the current animation time (restBounds: its bounds at rest)
   upload::GpuScene gpu;
   passes::Environment environment;
   LoadTimes times;
   bool builtIn = false;
+  // Animation (issue 14): the animations --animation chose, posing `cpu`; uploaded already posed at
+  // --time. A frame at another time calls setAnimationTime() before it is built.
+  scene::SceneAnimator animator;
+  double animationTime = 0.0;
+  scene::Bounds restBounds;  // the automatic camera frames the rest pose, as the Sample Viewer does
+
+  // Poses cpu at `seconds` and hands the draws' new transforms to gpu (CPU only, see GpuScene); nothing
+  // for a scene that does not move.
+  void setAnimationTime(double seconds);
 };
 
 Result<scene::CpuScene> loadCpuScene(const Options& options);
 Result<scene::HdrImage> loadPanorama(const Options& options);
 passes::EnvironmentSettings environmentSettingsFor(const Options& options, bool isLavapipe);
 Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const Options& options);
+// The animations --animation chose for `scene` and the scene posed at --time (before its upload): sets
+// loaded.animator, animationTime and restBounds. An error for an unknown name or index.
+Status prepareAnimation(LoadedScene& loaded, const Options& options);
+
+// The camera a run starts with: --camera, else the scene's first camera, else the automatic framing of the
+// rest pose (so that every --time of a model shares it, as in the Sample Viewer).
+Result<renderer::CameraState> initialCamera(const Options& options, const LoadedScene& scene);
 
 // The render settings a run starts with: the CLI's, plus the scene's sun (its first directional light)
 // unless --sun was given, and the built-in scene's exposure.

@@ -23,19 +23,21 @@ double secondsNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-Result<renderer::CameraState> startCamera(const Options& options, const scene::CpuScene& scene) {
-  if (!options.camera.empty()) return renderer::parseCamera(options.camera, scene);
-  if (!scene.cameras.empty()) return renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
-  return renderer::frameBounds(scene.bounds, glm::radians(45.0f));
-}
-
 }  // namespace
 
 WindowApp::WindowApp(const Options& options, output::Window& window, gpu::GpuContext& context, LoadedScene& scene,
                      ui::WindowSession& session, renderer::CameraState camera)
     : options_(options), window_(window), context_(context), scene_(scene), session_(session),
       settings_(initialSettings(options, scene, context.capabilities())), vsync_(options.vsync) {
-  camera_.reset(camera, scene.cpu.bounds);
+  camera_.reset(camera, scene.restBounds.valid() ? scene.restBounds : scene.cpu.bounds);
+  animation_.time = posedTime_ = scene.animationTime;
+  animation_.speed = options.animationSpeed;
+  animation_.duration = scene.animator.duration();
+  animation_.animatedNodes = scene.animator.animatedNodeCount();
+  for (const scene::Animation& clip : scene.cpu.animations) {
+    animation_.animations.push_back({.name = clip.name, .duration = clip.duration});
+  }
+  for (const std::uint32_t index : scene.animator.activeAnimations()) animation_.animations[index].playing = true;
   capture_ = attachCapture(options);
   captureFrame_ = options.frames ? std::min<std::uint64_t>(options.frames, kDefaultCaptureFrame) - 1 : kDefaultCaptureFrame;
   window_.cursorPosition(lastCursorX_, lastCursorY_);
@@ -53,6 +55,7 @@ void WindowApp::handleKey(const output::KeyPress& press) {
       camera_.setMode(camera_.mode() == ui::CameraMode::Fly ? ui::CameraMode::Orbit : ui::CameraMode::Fly);
       break;
     case ui::KeyAction::CameraHome: camera_.home(); break;
+    case ui::KeyAction::ToggleAnimation: animation_.playing = !animation_.playing; break;
     case ui::KeyAction::Quit: window_.requestClose(); break;
   }
 }
@@ -118,6 +121,17 @@ void WindowApp::reloadShaders() {
   log::info("{}", status_);
 }
 
+// The clock runs while playing; a paused clock still follows the timeline slider. The scene is posed only
+// when the time changed (CPU work; the GPU side is a push constant per draw, plus the visibility path's
+// draw table copy).
+void WindowApp::advanceAnimation(double seconds) {
+  if (!scene_.animator.moves()) return;
+  if (animation_.playing) animation_.time += seconds * animation_.speed;
+  if (animation_.time == posedTime_) return;
+  posedTime_ = animation_.time;
+  scene_.setAnimationTime(animation_.time);
+}
+
 void WindowApp::updateTitle(double now) {
   if (now - lastTitleUpdate_ < 0.5) return;
   lastTitleUpdate_ = now;
@@ -145,6 +159,7 @@ int WindowApp::run() {
     // Frame-rate independent motion; a long stall (minimised, dragging the window) is not a huge step.
     const float seconds = static_cast<float>(std::min(now - previous, 0.25));
     previous = now;
+    advanceAnimation(seconds);
     ui::FrameRequest request{.camera = camera_.update(cameraInput(events.scroll), seconds),
                              .settings = &settings_,
                              .seconds = seconds};
@@ -160,6 +175,7 @@ int WindowApp::run() {
                .settings = &settings_,
                .camera = &camera_,
                .vsync = &vsync_,
+               .animation = scene_.cpu.animations.empty() ? nullptr : &animation_,
                .status = status_,
                .error = error_};
       request.overlay = &model;
@@ -226,7 +242,7 @@ int runWindow(const Options& options) {
       log::error("{}", scene.error().message);
       return 1;
     }
-    auto camera = startCamera(options, (*scene)->cpu);
+    auto camera = initialCamera(options, **scene);
     if (!camera) {
       log::error("{}", camera.error().message);
       return 1;

@@ -3,7 +3,9 @@
 //   WASD/QE + right mouse + wheel + Shift  fly camera (C: orbit around the scene, H: home)
 //   1..9, 0, Tab/Shift+Tab                 debug views        T/Shift+T  tone mapper
 //   F1 or `                                overlay            V          vsync
-//   F11 fullscreen   F12 screenshot (out/screenshot-N.png)   R reload shaders   Esc quit
+//   F11 fullscreen   F12 screenshot (out/screenshot-N.png)   R reload shaders   Space play/pause   Esc quit
+// Animations (issue 14) advance with the frame clock x --animation-speed from --time; the overlay's
+// Animation panel pauses, scrubs and changes the speed.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +35,7 @@ class WindowApp {
   void reloadShaders();
   void takeScreenshot();
   void updateTitle(double now);
+  void advanceAnimation(double seconds);
 
   const Options& options_;
   output::Window& window_;
@@ -53,6 +56,8 @@ class WindowApp {
   double lastCursorX_ = 0.0, lastCursorY_ = 0.0;
   bool rotating_ = false;
   double lastTitleUpdate_ = 0.0;
+  ui::AnimationControls animation_;
+  double posedTime_ = 0.0;  // the time scene_ is posed at
 };
 
 // Creates the window, the device (with presentation), loads the scene and runs the app. Returns -1 only

@@ -33,13 +33,15 @@ HeadlessSession::~HeadlessSession() { ring_.waitAll(); }
 
 ReadbackImage HeadlessSession::render(std::uint32_t frames,
                                       const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
-                                      const renderer::RenderSettings& settings) {
+                                      const renderer::RenderSettings& settings,
+                                      const std::function<void(std::uint32_t)>& beforeFrame) {
   for (std::uint32_t index = 0; index < frames; ++index) {
     const auto start = std::chrono::steady_clock::now();
     frame::FrameRing::Frame frame = ring_.begin();
     // The slot's previous frame has completed: its timestamps are ready.
     timer_.beginFrame(frame.commandBuffer, frame.slot);
     if (frame.index >= ring_.framesInFlight()) statistics_.addGpuFrame(timer_.lastResults());
+    if (beforeFrame) beforeFrame(index);
 
     frame::RenderGraph graph;
     graph.setLabelFunctions(context_.beginLabelFunction(), context_.endLabelFunction());

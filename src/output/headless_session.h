@@ -30,9 +30,11 @@ class HeadlessSession {
   ~HeadlessSession();
 
   // Renders `frames` frames (camera may move per frame through `cameraAt`), reads back the last one.
-  // Statistics of every frame go into statistics().
+  // Statistics of every frame go into statistics(). `beforeFrame(frame)`, when given, runs once per frame
+  // before the frame is built (after its slot's previous frame completed): to pose an animation.
   ReadbackImage render(std::uint32_t frames, const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
-                       const renderer::RenderSettings& settings);
+                       const renderer::RenderSettings& settings,
+                       const std::function<void(std::uint32_t)>& beforeFrame = nullptr);
   ReadbackImage render(std::uint32_t frames, const renderer::CameraState& camera, const renderer::RenderSettings& settings) {
     return render(frames, [&](std::uint32_t) { return camera; }, settings);
   }

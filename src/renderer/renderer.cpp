@@ -128,7 +128,8 @@ Status Renderer::initialize(const RendererOptions& options) {
   if (!context_.capabilities().visibilityBuffer) {
     log::info("visibility path unavailable: the device lacks geometryShader, storage image extended formats or "
               "storage support for a G-buffer format; the G-buffer is rasterized");
-  } else if (auto visibility = passes::VisibilityPass::create(context_, layouts, scene_); !visibility) {
+  } else if (auto visibility = passes::VisibilityPass::create(context_, layouts, scene_, options.framesInFlight);
+             !visibility) {
     log::warn("visibility path unavailable ({}); the G-buffer is rasterized", visibility.error().message);
   } else {
     visibilityPass_ = std::move(visibility).value();
@@ -293,6 +294,11 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   std::array<glm::mat4, shared::kCascadeCount> cascadeMatrices;
   for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
     cascadeMatrices[cascade] = shadows ? uniforms_.cascadeViewProjection[cascade] : glm::mat4(0.0f);
+  }
+  // An animation moved draws since the last frame: every cached cascade may show them at their old place.
+  if (scene_.transformVersion() != shadowTransformVersion_) {
+    shadowTransformVersion_ = scene_.transformVersion();
+    shadowCache_.invalidate();
   }
   const bool keepShadowMap = settings.shadowCache && shadowCache_.holdsContents();
   passFrame_.cascadesToRender = shadowCache_.cascadesToRender(cascadeMatrices, settings.shadowCache);

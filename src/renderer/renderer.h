@@ -95,7 +95,8 @@ class Renderer {
 
   RenderTargets targets_;
   passes::ShadowPass shadowPass_;
-  passes::ShadowCache shadowCache_;  // invalidated whenever the targets are recreated
+  passes::ShadowCache shadowCache_;  // invalidated whenever the targets are recreated or draws moved
+  std::uint64_t shadowTransformVersion_ = 0;  // the scene's transformVersion() the cached cascades show
   passes::DepthPrepass depthPrepass_;
   passes::GBufferPass gbufferPass_;
   passes::LightingPass lightingPass_;

@@ -142,6 +142,7 @@ void addInstance(CpuScene& scene, int mesh, const glm::mat4& world, const std::s
   node.name = name;
   node.local = world;
   node.world = world;
+  node.hasMatrix = true;  // placed by a matrix (Node's contract: its TRS is unused)
   node.mesh = mesh;
   scene.nodes.push_back(std::move(node));
   const int nodeIndex = static_cast<int>(scene.nodes.size()) - 1;

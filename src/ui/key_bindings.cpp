@@ -27,6 +27,7 @@ KeyAction applyKey(int key, int mods, renderer::RenderSettings& settings) {
     case GLFW_KEY_R: return KeyAction::ReloadShaders;
     case GLFW_KEY_C: return KeyAction::ToggleCameraMode;
     case GLFW_KEY_H: return KeyAction::CameraHome;
+    case GLFW_KEY_SPACE: return KeyAction::ToggleAnimation;
     case GLFW_KEY_ESCAPE: return KeyAction::Quit;
     default: return KeyAction::None;
   }

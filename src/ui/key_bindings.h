@@ -3,7 +3,8 @@
 // the application to carry out.
 //   1..9, 0: debug views 0..9 (1 = final)   Tab / Shift+Tab: next / previous debug view
 //   T / Shift+T: next / previous tone mapper  F1 or `: overlay   V: vsync   F11: fullscreen
-//   F12: screenshot   R: reload shaders   C: fly/orbit camera   H: camera home   Esc: quit
+//   F12: screenshot   R: reload shaders   C: fly/orbit camera   H: camera home   Space: play/pause animations
+//   Esc: quit
 #pragma once
 
 #include "renderer/render_settings.h"
@@ -19,6 +20,7 @@ enum class KeyAction {
   ReloadShaders,
   ToggleCameraMode,
   CameraHome,
+  ToggleAnimation,
   Quit,
 };
 

@@ -37,6 +37,22 @@ struct OverlayOptions {
   GLFWwindow* window = nullptr;      // null: headless, no input
 };
 
+// The animation panel (issue 14): the clock the window advances, and what plays. The overlay edits playing,
+// time (the timeline slider) and speed; the list of animations is shown, chosen with --animation.
+struct AnimationControls {
+  bool playing = true;
+  double time = 0.0;       // seconds
+  double speed = 1.0;      // animation seconds per frame-clock second
+  float duration = 0.0f;   // the timeline's length: the longest playing animation
+  struct Entry {
+    std::string name;
+    float duration = 0.0f;
+    bool playing = false;
+  };
+  std::vector<Entry> animations;  // every animation of the file
+  std::size_t animatedNodes = 0;
+};
+
 // What one frame of the overlay shows and edits. Pointers may be null where a value does not apply
 // (headless has no vsync or camera rig). Buttons set the *Requested flags; the caller acts on them.
 struct OverlayModel {
@@ -50,6 +66,7 @@ struct OverlayModel {
   renderer::RenderSettings* settings = nullptr;
   CameraRig* camera = nullptr;
   bool* vsync = nullptr;
+  AnimationControls* animation = nullptr;  // null: the scene has no animations
   std::string status;  // last message (screenshot written, shaders reloaded)
   std::string error;   // shader compile or reload errors, shown in red until the next success
   bool reloadRequested = false;

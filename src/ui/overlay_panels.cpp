@@ -1,9 +1,10 @@
 // The overlay's widgets: a "Statistics" window (frame time, per-pass GPU time, memory, scene) on the
-// left and a "Controls" window (render settings, camera, window) on the right.
+// left and a "Controls" window (render settings, camera, animation, window) on the right.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 
 #include "core/check.h"
@@ -199,6 +200,27 @@ void cameraSection(CameraRig& camera) {
   ImGui::TextDisabled("fly: WASD, Q/E down/up, right mouse look,\nwheel speed, Shift faster");
 }
 
+void animationSection(AnimationControls& animation) {
+  if (ImGui::Button(animation.playing ? "pause (Space)" : "play (Space)")) animation.playing = !animation.playing;
+  ImGui::SameLine();
+  if (ImGui::Button("restart")) animation.time = 0.0;
+  float time = static_cast<float>(animation.time);
+  // The timeline shows the clock within the longest animation's loop; dragging sets the clock.
+  if (animation.duration > 0.0f) time = std::fmod(std::max(time, 0.0f), animation.duration);
+  if (ImGui::SliderFloat("time", &time, 0.0f, std::max(animation.duration, 1e-3f), "%.3f s")) animation.time = time;
+  float speed = static_cast<float>(animation.speed);
+  if (ImGui::SliderFloat("speed", &speed, -2.0f, 4.0f, "x%.2f")) animation.speed = speed;
+  ImGui::Text("%zu animated nodes", animation.animatedNodes);
+  for (const AnimationControls::Entry& entry : animation.animations) {
+    if (entry.playing) {
+      ImGui::Text("%s  (%.2f s)", entry.name.c_str(), entry.duration);
+    } else {
+      ImGui::TextDisabled("%s  (%.2f s, not playing)", entry.name.c_str(), entry.duration);
+    }
+  }
+  ImGui::TextDisabled("which animations play: --animation");
+}
+
 }  // namespace
 
 void Overlay::build(OverlayModel& model) {
@@ -226,6 +248,9 @@ void Overlay::build(OverlayModel& model) {
   if (ImGui::Begin("Controls", nullptr, flags)) {
     if (model.settings && ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) settingsSection(*model.settings);
     if (model.camera && ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) cameraSection(*model.camera);
+    if (model.animation && ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen)) {
+      animationSection(*model.animation);
+    }
     if (model.vsync && ImGui::CollapsingHeader("Window", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::Checkbox("vsync (V)", model.vsync);
       ImGui::SameLine();

@@ -261,7 +261,13 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
 
   // --- draws
   const std::uint32_t defaultMaterial = static_cast<std::uint32_t>(materials.size() - 1);
-  for (const scene::MeshInstance& instance : cpu.instances) {
+  std::vector<bool> moving(cpu.instances.size(), false);
+  for (const std::uint32_t instance : options.movingInstances) {
+    SALAMANDER_CHECK(instance < cpu.instances.size(), "a moving instance is out of range");
+    moving[instance] = true;
+  }
+  for (std::uint32_t instanceIndex = 0; instanceIndex < cpu.instances.size(); ++instanceIndex) {
+    const scene::MeshInstance& instance = cpu.instances[instanceIndex];
     const scene::Mesh& mesh = cpu.meshes.at(static_cast<std::size_t>(instance.mesh));
     for (const scene::Primitive& primitive : mesh.primitives) {
       if (primitive.indexCount == 0) continue;
@@ -274,13 +280,21 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
           .vertexOffset = static_cast<std::int32_t>(primitive.vertexOffset),
           .material = materialIndex,
           .world = instance.world,
+          .previousWorld = instance.world,
           .worldBounds = primitive.bounds.transformed(instance.world),
+          .objectBounds = primitive.bounds,
+          .instance = instanceIndex,
           .doubleSided = material.doubleSided,
           .mirrored = instance.mirrored,
           .alphaMode = material.alphaMode,
       };
       std::vector<GpuDraw>& list = material.alphaMode == scene::AlphaMode::Blend ? gpuScene.blendDraws : gpuScene.opaqueDraws;
       draw.drawIndex = static_cast<std::uint32_t>(list.size());
+      if (moving[instanceIndex]) {
+        const bool blend = material.alphaMode == scene::AlphaMode::Blend;
+        gpuScene.movingDraws_.push_back({.blend = blend, .index = draw.drawIndex});
+        gpuScene.movingOpaqueDraws_ = gpuScene.movingOpaqueDraws_ || !blend;
+      }
       list.push_back(draw);
     }
   }
@@ -292,13 +306,27 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
                          .triangles = cpu.triangleCount(),
                          .materials = cpu.materials.size(),
                          .textures = cpu.textures.size(),
-                         .uploadedBytes = uploader.bytesUploaded()};
+                         .uploadedBytes = uploader.bytesUploaded(),
+                         .movingDraws = gpuScene.movingDraws_.size()};
   gpuScene.timings.uploadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   log::info("uploaded '{}': {} draws ({} blended), {} textures, {:.1f} MiB in {:.0f} ms", cpu.name,
             gpuScene.opaqueDraws.size() + gpuScene.blendDraws.size(), gpuScene.blendDraws.size(), gpuScene.textures.size(),
             static_cast<double>(uploader.bytesUploaded()) / (1024.0 * 1024.0), gpuScene.timings.uploadMs);
   return gpuScene;
+}
+
+void GpuScene::updateTransforms(const scene::CpuScene& scene) {
+  for (const DrawReference& reference : movingDraws_) {
+    GpuDraw& draw = (reference.blend ? blendDraws : opaqueDraws)[reference.index];
+    const glm::mat4& world = scene.instances.at(draw.instance).world;
+    draw.previousWorld = draw.world;
+    draw.world = world;
+    draw.mirrored = glm::determinant(world) < 0.0f;
+    draw.worldBounds = draw.objectBounds.transformed(world);
+  }
+  bounds = scene.bounds;
+  ++transformVersion_;
 }
 
 }  // namespace salamander::upload

@@ -1,10 +1,12 @@
 // 2 UPLOAD: CpuScene -> GpuScene. One device-local vertex buffer (read in shaders through its buffer device
 // address), one index buffer, the material table, textures with full mip chains, samplers, and one
 // descriptor set per material (lavapipe has no descriptor indexing). Draws are pre-sorted into the lists
-// the passes consume. Immutable after upload.
+// the passes consume. Immutable after upload, except the transforms of the draws an animation moves
+// (UploadOptions::movingInstances, updateTransforms()).
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -16,13 +18,20 @@
 
 namespace salamander::upload {
 
+// One primitive of one mesh instance. The raster passes read `world` on the CPU when they record (push
+// constants), the culling reads worldBounds, the visibility path copies them into its draw table.
 struct GpuDraw {
   std::uint32_t firstIndex = 0;
   std::uint32_t indexCount = 0;
   std::int32_t vertexOffset = 0;
   std::uint32_t material = 0;  // index into the material table (the default material is last)
   glm::mat4 world{1.0f};
+  // The world matrix of the frame before (the motion vectors of issue 14 will need it): equal to `world` for
+  // a draw that does not move; updateTransforms() sets it to the world it replaces.
+  glm::mat4 previousWorld{1.0f};
   scene::Bounds worldBounds;
+  scene::Bounds objectBounds;  // the primitive's, for recomputing worldBounds
+  std::uint32_t instance = 0;  // index into CpuScene::instances
   bool doubleSided = false;
   bool mirrored = false;
   scene::AlphaMode alphaMode = scene::AlphaMode::Opaque;
@@ -40,6 +49,7 @@ struct GpuSceneStatistics {
   std::size_t materials = 0;
   std::size_t textures = 0;
   std::uint64_t uploadedBytes = 0;
+  std::size_t movingDraws = 0;  // draws whose transforms an animation updates (UploadOptions::movingInstances)
 };
 
 struct UploadOptions {
@@ -48,6 +58,10 @@ struct UploadOptions {
   // and so linear filtering, on mipmapped samplers whose magFilter is not NEAREST and whose minFilter
   // blends levels), for comparisons with it (docs/FIDELITY.md).
   bool sampleViewerFiltering = false;
+  // The instances (indices into CpuScene::instances, ascending) whose world matrix changes after upload:
+  // scene::SceneAnimator::movingInstances(). Their draws are the ones updateTransforms() rewrites; empty for
+  // a static scene, which then never costs anything per frame.
+  std::span<const std::uint32_t> movingInstances;
 };
 
 class GpuScene {
@@ -69,6 +83,28 @@ class GpuScene {
   scene::Bounds bounds;
   GpuSceneStatistics statistics;
   UploadTimings timings;
+
+  // Where a moving draw is: in blendDraws or opaqueDraws, at `index`.
+  struct DrawReference {
+    bool blend = false;
+    std::uint32_t index = 0;
+  };
+  // Takes this frame's pose from `scene` (the CpuScene uploaded, posed since by its SceneAnimator): for every
+  // moving draw previousWorld = world, then world, mirrored and worldBounds from its instance; bounds from
+  // scene.bounds; transformVersion() advances. CPU only: the draws are read when a frame is recorded, so a
+  // frame still in flight is not affected (its push constants are in its command buffer; the visibility
+  // path copies the draw table through a per-slot staging buffer).
+  void updateTransforms(const scene::CpuScene& scene);
+  [[nodiscard]] std::span<const DrawReference> movingDraws() const { return movingDraws_; }
+  [[nodiscard]] bool hasMovingOpaqueDraws() const { return movingOpaqueDraws_; }
+  // Advances with every updateTransforms(): whoever caches something derived from the draws' transforms
+  // (the shadow cache, the visibility draw table) compares it with the version it saw.
+  [[nodiscard]] std::uint64_t transformVersion() const { return transformVersion_; }
+
+ private:
+  std::vector<DrawReference> movingDraws_;
+  bool movingOpaqueDraws_ = false;
+  std::uint64_t transformVersion_ = 0;
 };
 
 }  // namespace salamander::upload

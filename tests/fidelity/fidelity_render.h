@@ -6,11 +6,13 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "output/headless_session.h"
 #include "passes/ibl_bake/environment.h"
 #include "renderer/render_settings.h"
 #include "scene/gltf_loader.h"
+#include "scene/scene_animation.h"
 #include "fidelity/reference_set.h"
 #include "upload/gpu_scene.h"
 
@@ -43,13 +45,25 @@ struct RenderedModel {
 class ModelRenderer {
  public:
   // `upload` defaults to the viewer's texture filtering (upload::UploadOptions::sampleViewerFiltering).
+  // `animationTime`: every animation of the file plays and the model is posed at that time (--animation all
+  // --time T); without it the model stays in its rest pose.
   static Result<std::unique_ptr<ModelRenderer>> create(gpu::GpuContext& context, const std::filesystem::path& model,
                                                        const passes::Environment& environment, VkExtent2D extent,
-                                                       const upload::UploadOptions& upload = {.sampleViewerFiltering = true}) {
+                                                       const upload::UploadOptions& upload = {.sampleViewerFiltering = true},
+                                                       std::optional<double> animationTime = std::nullopt) {
     std::unique_ptr<ModelRenderer> renderer(new ModelRenderer);
     auto cpu = scene::loadGltf(model);
     if (!cpu) return cpu.error();
-    auto gpuScene = upload::GpuScene::upload(context, *cpu, upload);
+    upload::UploadOptions options = upload;
+    scene::SceneAnimator animator;
+    if (animationTime) {
+      auto all = scene::selectAnimations(cpu->animations, "all");
+      if (!all) return all.error();
+      animator = scene::SceneAnimator::create(*cpu, std::move(all).value());
+      animator.apply(*cpu, *animationTime);
+      options.movingInstances = animator.movingInstances();
+    }
+    auto gpuScene = upload::GpuScene::upload(context, *cpu, options);
     if (!gpuScene) return gpuScene.error();
     renderer->scene_ = std::make_unique<upload::GpuScene>(std::move(gpuScene).value());
     // The sun is off: the shadow map is never rendered, so keep it minimal.

@@ -18,6 +18,7 @@
 #include <map>
 #include <set>
 
+#include "fidelity/animation_references.h"
 #include "fidelity/environment_check.h"
 #include "fidelity/fidelity_render.h"
 #include "fidelity/fidelity_report.h"
@@ -422,6 +423,47 @@ INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityDifferences,
                                                                 .ownBackground = true}),
                          [](const ::testing::TestParamInfo<DeliberateDifference>& parameter) {
                            return std::string(parameter.param.name);
+                         });
+
+// Node-animated models (issue 14) posed with --animation all --time T against the project's Sample Viewer
+// references (tests/fidelity/animation_references.h): the same conditions and bar as the still models, tone
+// mapping none, over the model's pixels (the references have no background).
+class AnimationFidelityTest : public ::testing::TestWithParam<fidelity::AnimationReference> {};
+
+TEST_P(AnimationFidelityTest, MatchesTheSampleViewerAtThisTime) {
+  FIDELITY_REQUIRE_SUITE(suite);
+  const fidelity::AnimationReference& reference = GetParam();
+  const std::filesystem::path folder = std::filesystem::path(SALAMANDER_SOURCE_DIR) / "tests" / "reference" / "animation";
+  auto view = fidelity::readAnimationReference(folder, sharedDirectory(), reference);
+  ASSERT_TRUE(view.ok()) << view.error().message;
+  SKIP_WITHOUT_ASSET(view->model);
+  auto image = output::readPng(view->image);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  const std::vector<bool> mask = fidelity::modelMask(*image);
+
+  auto renderer = fidelity::ModelRenderer::create(*suite.context, view->model, *suite.environment,
+                                                  {image->width, image->height}, {.sampleViewerFiltering = true},
+                                                  reference.time);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  const output::ReadbackImage ours = (*renderer)->render(view->camera, fidelity::referenceSettings(*view, shared::kTonemapNone));
+  const fidelity::ImageMetrics metrics =
+      fidelity::compareLinear(fidelity::decodeGamma(ours), fidelity::decodeGamma(*image), mask);
+  std::printf("[fidelity] %s at %.3f s: PSNR %.2f dB over %zu model pixels (MAE %.4f)\n", reference.model.c_str(),
+              reference.time, metrics.psnr, metrics.pixels, metrics.meanAbsoluteError);
+  writeImage(outputDirectory() / "fidelity" / "animation" / (reference.stem + ".png"), strip(*image, ours, mask));
+
+  ASSERT_GT(metrics.pixels, 0u) << "the reference mask is empty";
+  EXPECT_GE(metrics.psnr, fidelity::kPassPsnr)
+      << reference.model << " at " << reference.time << " s: MAE " << metrics.meanAbsoluteError << ", worst 1% "
+      << metrics.worstPercentError << "; reproduce with: salamander " << view->model.string()
+      << " --headless --size " << image->width << "x" << image->height
+      << " --env venice_sunset_1k.hdr --tonemap none --sample-viewer --time " << reference.time << " --camera \""
+      << fidelity::cameraArgument(view->camera) << "\"";
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, AnimationFidelityTest, ::testing::ValuesIn(fidelity::animationReferences()),
+                         [](const ::testing::TestParamInfo<fidelity::AnimationReference>& parameter) {
+                           return parameter.param.stem;
                          });
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityTest, ::testing::ValuesIn(fidelity::referenceModelNames()),

@@ -380,6 +380,7 @@ TEST(WindowKeyBindingsTest, NumberKeysTabAndTCycleViewsAndToneMappers) {
   EXPECT_EQ(ui::applyKey(GLFW_KEY_F12, 0, settings), ui::KeyAction::Screenshot);
   EXPECT_EQ(ui::applyKey(GLFW_KEY_R, 0, settings), ui::KeyAction::ReloadShaders);
   EXPECT_EQ(ui::applyKey(GLFW_KEY_ESCAPE, 0, settings), ui::KeyAction::Quit);
+  EXPECT_EQ(ui::applyKey(GLFW_KEY_SPACE, 0, settings), ui::KeyAction::ToggleAnimation);
   EXPECT_EQ(ui::applyKey(GLFW_KEY_W, 0, settings), ui::KeyAction::None) << "movement keys are polled, not pressed";
 }
 

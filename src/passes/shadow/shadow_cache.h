@@ -1,6 +1,7 @@
-// Which shadow cascades a frame must render. The scene is immutable after upload (upload::GpuScene), so a
-// cascade whose view-projection is bit-for-bit the one its layer was last rendered with would render the
-// same depths again: its layer is kept. With coarse cascade snapping (CascadeInput::cacheSnapTexels) a
+// Which shadow cascades a frame must render. A static scene is immutable after upload (upload::GpuScene), so
+// a cascade whose view-projection is bit-for-bit the one its layer was last rendered with would render the
+// same depths again: its layer is kept. When an animation moves draws (GpuScene::transformVersion()
+// advances), the renderer invalidates the cache, so every cascade renders on such frames. With coarse cascade snapping (CascadeInput::cacheSnapTexels) a
 // cascade's matrix changes only when the camera has moved tens of texels of it or the sun has moved, so
 // most frames render no cascade at all. CPU only, unit-tested without a GPU.
 //

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 
 #include "gpu/upload.h"
 #include "passes/common/material_pipeline.h"
@@ -18,6 +19,22 @@ constexpr VkShaderStageFlags kPushStages =
 
 std::uint32_t tilesAlong(std::uint32_t pixels) {
   return (pixels + shared::kVisibilityTileSize - 1) / shared::kVisibilityTileSize;
+}
+
+// The draw table's entries, in GpuDraw::drawIndex order; one empty entry for an empty scene, so that the
+// descriptors stay valid.
+std::vector<shared::DrawData> drawTableOf(const upload::GpuScene& scene) {
+  std::vector<shared::DrawData> draws;
+  draws.reserve(std::max<std::size_t>(scene.opaqueDraws.size(), 1));
+  for (const upload::GpuDraw& draw : scene.opaqueDraws) {
+    draws.push_back({.model = draw.world,
+                     .firstIndex = draw.firstIndex,
+                     .vertexOffset = draw.vertexOffset,
+                     .materialIndex = draw.material,
+                     .flags = draw.mirrored ? shared::kDrawMirrored : 0u});
+  }
+  if (draws.empty()) draws.push_back({});
+  return draws;
 }
 
 }  // namespace
@@ -39,7 +56,7 @@ Result<VisibilityIdLayout> visibilityIdLayout(const upload::GpuScene& scene) {
 }
 
 Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const SharedLayouts& layouts,
-                                              const upload::GpuScene& scene) {
+                                              const upload::GpuScene& scene, std::uint32_t framesInFlight) {
   auto ids = visibilityIdLayout(scene);
   if (!ids) return ids.error();
   VisibilityPass pass;
@@ -48,16 +65,7 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
   pass.ids_ = *ids;
   pass.materialCount_ = static_cast<std::uint32_t>(scene.materialSets.size());
 
-  // The draw table, in GpuDraw::drawIndex order.
-  std::vector<shared::DrawData> draws;
-  for (const upload::GpuDraw& draw : scene.opaqueDraws) {
-    draws.push_back({.model = draw.world,
-                     .firstIndex = draw.firstIndex,
-                     .vertexOffset = draw.vertexOffset,
-                     .materialIndex = draw.material,
-                     .flags = draw.mirrored ? shared::kDrawMirrored : 0u});
-  }
-  if (draws.empty()) draws.push_back({});  // descriptors stay valid for an empty scene
+  const std::vector<shared::DrawData> draws = drawTableOf(scene);
   auto drawTable = gpu::Buffer::create(context, {.size = draws.size() * sizeof(shared::DrawData),
                                                  .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                  .category = gpu::MemoryCategory::Geometry,
@@ -68,6 +76,20 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
     gpu::Uploader uploader(context, pass.drawTable_.size());
     SALAMANDER_TRY(uploader.uploadBuffer(
         pass.drawTable_, 0, {reinterpret_cast<const std::uint8_t*>(draws.data()), draws.size() * sizeof(shared::DrawData)}));
+  }
+  // Animated scenes: one host-visible copy of the table per frame in flight, which a frame fills and copies
+  // into the table when the transforms changed (addTo). Static scenes have none.
+  pass.tableVersion_ = scene.transformVersion();
+  if (scene.hasMovingOpaqueDraws()) {
+    for (std::uint32_t slot = 0; slot < framesInFlight; ++slot) {
+      auto staging = gpu::Buffer::create(context, {.size = pass.drawTable_.size(),
+                                                   .usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                   .memory = gpu::MemoryUsage::Upload,
+                                                   .category = gpu::MemoryCategory::Uniforms,
+                                                   .name = "visibility draw table staging " + std::to_string(slot)});
+      if (!staging) return staging.error();
+      pass.tableStaging_.push_back(std::move(staging).value());
+    }
   }
   // One bin per material plus the background bin (pixels without a surface).
   auto bins = gpu::Buffer::create(
@@ -192,6 +214,31 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   visibleMaterials_.erase(std::unique(visibleMaterials_.begin(), visibleMaterials_.end()), visibleMaterials_.end());
   visibleMaterials_.push_back(materialCount_);  // the background bin
 
+  // Animated scenes: the draw table follows the draws' transforms. The table is shared by the frames in
+  // flight: the graph orders this copy after the previous frame's resolve read it (drawTableState_), and the
+  // staging copy it reads belongs to this frame's slot, whose previous frame has completed.
+  const bool tableMoves = !tableStaging_.empty();
+  drawTableHandle_ = {};
+  if (tableMoves) {
+    drawTableHandle_ = graph.importBuffer({.name = "visibility draw table", .buffer = drawTable_.handle(),
+                                           .initial = drawTableState_});
+  }
+  if (tableMoves && scene_->transformVersion() != tableVersion_) {
+    tableVersion_ = scene_->transformVersion();
+    const gpu::Buffer& staging = tableStaging_.at(frame.slot);
+    const std::vector<shared::DrawData> draws = drawTableOf(*scene_);
+    std::memcpy(staging.mapped(), draws.data(), draws.size() * sizeof(shared::DrawData));
+    staging.flush();
+    // Host writes before the submission are visible to it: the staging copy needs no barrier of its own.
+    const frame::BufferHandle stagingHandle =
+        graph.importBuffer({.name = "visibility draw table staging", .buffer = staging.handle()});
+    graph.addPass("visibility draw table", {}, {{stagingHandle, Use::TransferSource}, {drawTableHandle_, Use::TransferDestination}},
+                  [this, &staging](VkCommandBuffer commandBuffer) {
+                    const VkBufferCopy region{0, 0, drawTable_.size()};
+                    vkCmdCopyBuffer(commandBuffer, staging.handle(), drawTable_.handle(), 1, &region);
+                  });
+  }
+
   graph.addPass("visibility", {{targets.depth.handle, Use::DepthAttachmentWrite}, {targets.visibility.handle, Use::ColorAttachmentWrite}},
                 {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   VkClearColorValue none{};
@@ -249,10 +296,11 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   for (const TargetImage* target : {&targets.albedo, &targets.normal, &targets.parameters, &targets.emissive}) {
     resolved.push_back({target->handle, Use::StorageWriteCompute});
   }
-  graph.addPass("material resolve", resolved,
-                {{binsHandle_, Use::IndirectCommandRead},
-                 {binsHandle_, Use::StorageBufferReadCompute},
-                 {tilesHandle_, Use::StorageBufferReadCompute}},
+  std::vector<frame::BufferUse> resolveBuffers = {{binsHandle_, Use::IndirectCommandRead},
+                                                  {binsHandle_, Use::StorageBufferReadCompute},
+                                                  {tilesHandle_, Use::StorageBufferReadCompute}};
+  if (tableMoves) resolveBuffers.push_back({drawTableHandle_, Use::StorageBufferReadCompute});
+  graph.addPass("material resolve", resolved, resolveBuffers,
                 [this, &frame, constants](VkCommandBuffer commandBuffer) {
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.get());
                   const VkDescriptorSet frameSet = frame.frameSet;
@@ -277,6 +325,7 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
 void VisibilityPass::finishFrame(const frame::RenderGraph& graph) {
   binsState_ = graph.finalState(binsHandle_);
   tilesState_ = graph.finalState(tilesHandle_);
+  if (drawTableHandle_.valid()) drawTableState_ = graph.finalState(drawTableHandle_);
 }
 
 }  // namespace salamander::passes

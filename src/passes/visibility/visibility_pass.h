@@ -5,6 +5,8 @@
 // This path rasterizes only depth plus a 32-bit id per pixel (visibility.frag: draw index and primitive),
 // then does the material work in compute on every multiprocessor:
 //
+//   visibility draw table  transfer, animated scenes only, on frames whose transforms changed: the draw
+//                    table (model matrix, mirrored flag) from this slot's staging copy
 //   visibility       raster: depth (replaces the depth prepass) + R32_UINT ids, alpha mask applied here
 //   material bins reset  transfer: zero the per-material bins
 //   material count   compute, per 8x8 tile: count the tiles each material (and the background) appears in
@@ -40,8 +42,9 @@ Result<VisibilityIdLayout> visibilityIdLayout(const upload::GpuScene& scene);
 
 class VisibilityPass {
  public:
+  // `framesInFlight`: the staging copies of the draw table an animated scene needs (none for a static one).
   static Result<VisibilityPass> create(gpu::GpuContext& context, const SharedLayouts& layouts,
-                                       const upload::GpuScene& scene);
+                                       const upload::GpuScene& scene, std::uint32_t framesInFlight);
 
   // (Re)binds the targets and sizes the tile list for their extent. No frame may be in flight.
   Status bindTargets(const FrameTargets& targets);
@@ -50,7 +53,9 @@ class VisibilityPass {
   // After the graph ran: the bins' and tiles' last accesses, for the next frame's first writes to wait on.
   void finishFrame(const frame::RenderGraph& graph);
 
-  [[nodiscard]] VkDeviceSize bufferBytes() const { return drawTable_.size() + bins_.size() + tiles_.size(); }
+  [[nodiscard]] VkDeviceSize bufferBytes() const {
+    return drawTable_.size() * (1 + tableStaging_.size()) + bins_.size() + tiles_.size();
+  }
 
  private:
   gpu::GpuContext* context_ = nullptr;
@@ -58,7 +63,11 @@ class VisibilityPass {
   VisibilityIdLayout ids_;
   std::uint32_t materialCount_ = 0;
   std::uint32_t tileCapacity_ = 0;
-  gpu::Buffer drawTable_;  // DrawData per opaque draw, static
+  gpu::Buffer drawTable_;  // DrawData per opaque draw; rewritten per frame for animated scenes only
+  std::vector<gpu::Buffer> tableStaging_;  // per frame-in-flight slot, host-visible; animated scenes only
+  std::uint64_t tableVersion_ = 0;         // the scene's transformVersion() the table holds
+  frame::BufferHandle drawTableHandle_;    // imported this frame (animated scenes only)
+  frame::AccessState drawTableState_;
   gpu::Buffer bins_;       // MaterialBin per material, then the background bin
   gpu::UniqueSampler idSampler_;  // nearest, for texelFetch of the ids
   gpu::Buffer tiles_;      // packed tile coordinates, sized for the extent
