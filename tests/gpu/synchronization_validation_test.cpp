@@ -14,6 +14,7 @@
 #include "renderer/camera.h"
 #include "scene/default_scene.h"
 #include "scene/gltf_loader.h"
+#include "scene/scene_animation.h"
 #include "support/gpu_test_support.h"
 #include "support/render_helpers.h"
 #include "support/test_paths.h"
@@ -138,6 +139,48 @@ TEST_F(SynchronizationValidationTest, Sponza) {
 
 // Synchronization validation itself is on and works: two transfer writes to one buffer with no barrier
 // between them are a write-after-write hazard, reported as an error. (The suite above relies on this.)
+// Node animation (issue 14): every frame poses the scene anew (frames in flight), so the visibility path
+// copies its draw table from a per-slot staging buffer each frame and the shadow cache is invalidated.
+TEST_F(SynchronizationValidationTest, AnimatedSceneMovingEveryFrame) {
+  const std::filesystem::path path = assetPath("animation/InterpolationTest/glTF-Binary/InterpolationTest.glb");
+  SKIP_WITHOUT_ASSET(path);
+  auto loaded = scene::loadGltf(path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  scene::CpuScene& cpu = *loaded;
+  auto all = scene::selectAnimations(cpu.animations, "all");
+  ASSERT_TRUE(all.ok());
+  scene::SceneAnimator animator = scene::SceneAnimator::create(cpu, std::move(all).value());
+  Counts before = counts();
+  auto gpuScene = upload::GpuScene::upload(context(), cpu, {.movingInstances = animator.movingInstances()});
+  ASSERT_TRUE(gpuScene.ok()) << gpuScene.error().message;
+  auto environment = passes::bakeEnvironment(context(), testSky(), fastEnvironmentSettings());
+  ASSERT_TRUE(environment.ok()) << environment.error().message;
+  auto session = output::HeadlessSession::create(context(), *gpuScene, *environment,
+                                                 {.extent = {96, 64}, .shadowResolution = 512});
+  ASSERT_TRUE(session.ok()) << session.error().message;
+  expectNoNewMessages(before, "upload and IBL bake");
+  const renderer::CameraState camera = renderer::frameBounds(cpu.bounds, glm::radians(45.0f));
+  std::uint32_t frames = 0;
+  auto pose = [&](std::uint32_t) {
+    animator.apply(cpu, 0.1 * ++frames);
+    gpuScene->updateTransforms(cpu);
+  };
+  renderer::RenderSettings visibility;
+  visibility.gbuffer = renderer::GBufferPath::Visibility;
+  renderer::RenderSettings raster;
+  raster.lighting = renderer::LightingPath::Fragment;
+  for (const auto& [name, settings] : {std::pair{"visibility G-buffer, shadow cache", visibility},
+                                       std::pair{"raster G-buffer, fragment lighting", raster},
+                                       std::pair{"visibility G-buffer again", visibility}}) {
+    before = counts();
+    (void)(*session)->render(4, [&](std::uint32_t) { return camera; }, settings, pose);
+    expectNoNewMessages(before, name);
+  }
+  before = counts();
+  (void)(*session)->render(2, camera, visibility);  // still frames after moving ones: no table copy
+  expectNoNewMessages(before, "still frames after moving ones");
+}
+
 TEST(SynchronizationValidationControl, AMissingBarrierIsReported) {
   auto created = gpu::GpuContext::create({.validation = true, .synchronizationValidation = true});
   ASSERT_TRUE(created.ok()) << created.error().message;

@@ -272,21 +272,27 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
                             1, &set_, 0, nullptr);
     vkCmdPushConstants(commandBuffer, computeLayout_.get(), kPushStages, 0, sizeof(constants), &constants);
   };
+  // Every compute step binds set 2, which holds the draw table: where the table moves, each declares reading
+  // it (synchronization validation counts the descriptors a pipeline uses, not only what the resolve reads).
+  auto withTable = [this, tableMoves](std::vector<frame::BufferUse> uses) {
+    if (tableMoves) uses.push_back({drawTableHandle_, frame::Use::StorageBufferReadCompute});
+    return uses;
+  };
   const std::uint32_t columns = tilesAlong(targets.extent.width);
   const std::uint32_t rows = tilesAlong(targets.extent.height);
   graph.addPass("material count", {{targets.visibility.handle, Use::SampledCompute}},
-                {{binsHandle_, Use::StorageBufferReadWriteCompute}},
+                withTable({{binsHandle_, Use::StorageBufferReadWriteCompute}}),
                 [this, bindCompute, columns, rows](VkCommandBuffer commandBuffer) {
                   bindCompute(commandBuffer, countPipeline_.get());
                   vkCmdDispatch(commandBuffer, columns, rows, 1);
                 });
-  graph.addPass("material offsets", {}, {{binsHandle_, Use::StorageBufferReadWriteCompute}},
+  graph.addPass("material offsets", {}, withTable({{binsHandle_, Use::StorageBufferReadWriteCompute}}),
                 [this, bindCompute](VkCommandBuffer commandBuffer) {
                   bindCompute(commandBuffer, offsetsPipeline_.get());
                   vkCmdDispatch(commandBuffer, 1, 1, 1);
                 });
   graph.addPass("material scatter", {{targets.visibility.handle, Use::SampledCompute}},
-                {{binsHandle_, Use::StorageBufferReadWriteCompute}, {tilesHandle_, Use::StorageBufferWriteCompute}},
+                withTable({{binsHandle_, Use::StorageBufferReadWriteCompute}, {tilesHandle_, Use::StorageBufferWriteCompute}}),
                 [this, bindCompute, columns, rows](VkCommandBuffer commandBuffer) {
                   bindCompute(commandBuffer, scatterPipeline_.get());
                   vkCmdDispatch(commandBuffer, columns, rows, 1);
@@ -296,11 +302,10 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   for (const TargetImage* target : {&targets.albedo, &targets.normal, &targets.parameters, &targets.emissive}) {
     resolved.push_back({target->handle, Use::StorageWriteCompute});
   }
-  std::vector<frame::BufferUse> resolveBuffers = {{binsHandle_, Use::IndirectCommandRead},
-                                                  {binsHandle_, Use::StorageBufferReadCompute},
-                                                  {tilesHandle_, Use::StorageBufferReadCompute}};
-  if (tableMoves) resolveBuffers.push_back({drawTableHandle_, Use::StorageBufferReadCompute});
-  graph.addPass("material resolve", resolved, resolveBuffers,
+  graph.addPass("material resolve", resolved,
+                withTable({{binsHandle_, Use::IndirectCommandRead},
+                           {binsHandle_, Use::StorageBufferReadCompute},
+                           {tilesHandle_, Use::StorageBufferReadCompute}}),
                 [this, &frame, constants](VkCommandBuffer commandBuffer) {
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, resolvePipeline_.get());
                   const VkDescriptorSet frameSet = frame.frameSet;
