@@ -589,6 +589,26 @@ TEST(CommandLine, GpuMemoryExhaustionExitsWithAMessage) {
   EXPECT_CONTAINS(run.output, "GPU memory exhausted");
 }
 
+// --animation is checked against the file's animations; --time must be finite; --stats reports the pose.
+TEST(CommandLine, AnimationOptions) {
+  SKIP_WITHOUT_SALAMANDER();
+  const fs::path directory = scratchDirectory();
+  const std::string scene = (fs::path(__FILE__).parent_path().parent_path() / "fuzz" / "corpus" / "gltf" /
+                             "animated_linear.gltf").string();
+  const ProcessRun outOfRange = runSalamander(fastRender({scene, "--animation", "3"}, directory / "out.png"));
+  expectCleanFailure(outOfRange, "animated_linear.gltf");
+  EXPECT_CONTAINS(outOfRange.output, "index 3 is out of range (the scene has 1 animations: 0 'linear')");
+  expectCleanFailure(runSalamander(fastRender({scene, "--animation", "walk"}, directory / "out.png")), "walk");
+  expectCleanFailure(runSalamander(fastRender({scene, "--time", "inf"}, directory / "out.png")), "--time");
+  const ProcessRun posed = runSalamander(fastRender(
+      {scene, "--animation", "linear", "--time", "0.3", "--stats", (directory / "stats.json").string()}, directory / "out.png"));
+  ASSERT_EQ(posed.exitCode, 0) << posed.output;
+  const Json stats = Json::parse(std::ifstream(directory / "stats.json"));
+  EXPECT_EQ(stats["animation"]["animatedNodes"], 2) << stats.dump();
+  EXPECT_EQ(stats["animation"]["playing"], Json::array({0}));
+  EXPECT_DOUBLE_EQ(stats["animation"]["time"].get<double>(), 0.3);
+}
+
 // --- the fuzzers' committed inputs, replayed through the same harness the fuzz targets run.
 TEST(FuzzRegressions, ReplayCommittedInputs) {
   const fs::path fuzzDirectory = fs::path(__FILE__).parent_path().parent_path() / "fuzz";
