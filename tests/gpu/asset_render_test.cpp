@@ -102,7 +102,8 @@ const std::vector<AssetCase>& assetCases() {
       // gltfpack's EXT_meshopt_compression + KHR_mesh_quantization copies (compression_render_test.cpp
       // compares them with the originals).
       {"compression/DamagedHelmet-meshopt.glb"},
-      {"compression/CesiumMan-meshopt.glb", Framing::Bounds, {}, 0.05f},
+      // One warning: its skin is not applied yet (issue 14); it renders its rest pose.
+      {"compression/CesiumMan-meshopt.glb", Framing::Bounds, {}, 0.05f, {96, 72}, 1},
   };
   return cases;
 }

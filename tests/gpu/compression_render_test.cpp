@@ -57,7 +57,9 @@ TEST_P(CompressionRenderTest, RendersAsTheOriginal) {
   ASSERT_TRUE(compressed.ok()) << compressed.error().message;
   auto original = scene::loadGltf(originalPath);
   ASSERT_TRUE(original.ok()) << original.error().message;
-  EXPECT_TRUE(compressed->warnings.empty()) << compressed->warnings.front();
+  // The compression adds no warning (CesiumMan has one either way: its skin is not applied yet, issue 14).
+  EXPECT_EQ(compressed->warnings.size(), original->warnings.size())
+      << (compressed->warnings.empty() ? "" : compressed->warnings.front());
   EXPECT_EQ(compressed->triangleCount(), original->triangleCount());
 
   const renderer::CameraState camera = renderer::frameBounds(original->bounds, glm::radians(45.0f));

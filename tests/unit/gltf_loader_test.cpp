@@ -279,8 +279,13 @@ const std::vector<SampleModel>& sampleModels() {
          checkDamagedHelmet(scene);
          matchesOriginalBounds("DamagedHelmet/glTF-Binary/DamagedHelmet.glb")(scene);
        }},
-      {"compression/CesiumMan-meshopt.glb", 23, 1, 1, 4672, 1, 1, 1, 1, 0,
-       matchesOriginalBounds("animation/CesiumMan/glTF-Binary/CesiumMan.glb")},
+      // One warning: its skin is not applied yet (issue 14), the mesh shows its rest pose.
+      {"compression/CesiumMan-meshopt.glb", 23, 1, 1, 4672, 1, 1, 1, 1, 1,
+       [](const CpuScene& scene) {
+         EXPECT_NE(scene.warnings.at(0).find("skinning is not implemented yet"), std::string::npos)
+             << scene.warnings.at(0);
+         matchesOriginalBounds("animation/CesiumMan/glTF-Binary/CesiumMan.glb")(scene);
+       }},
   };
   return models;
 }
