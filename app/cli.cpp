@@ -101,6 +101,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--tonemap", tonemap, "tone mapper: " + renderer::allTonemapperNames());
     command.add_option("--exposure", options.settings.exposureEv, "exposure compensation in EV (output *= 2^EV)")
         ->each([&](const std::string&) { options.exposureGiven = true; });
+    command.add_option("--bloom", options.settings.bloomStrength,
+                       "bloom strength 0..1: hdr = mix(hdr, bloom, STRENGTH); 0 turns it off (default 0 headless and "
+                       "bench, 0.04 in the window)");
     command.add_option("--sun", sun, "\"azimuth,elevation,lux[,r,g,b]\" in degrees, lux and linear colour, or off");
     command.add_option("--env-rotation", options.settings.environmentRotationDegrees,
                        "environment rotation in degrees about +Y, the Khronos Sample Viewer's convention (default 90)");
@@ -184,14 +187,24 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     if (!parseSun(sun, parsed)) return fail("--sun " + sun + ": expected \"azimuth,elevation,lux\" or \"azimuth,elevation,lux,r,g,b\" (elevation -90..90, lux >= 0, colour 0..1) or off");
     options.sun = parsed;
   }
+  if (!std::isfinite(options.settings.bloomStrength) || options.settings.bloomStrength < 0.0f ||
+      options.settings.bloomStrength > 1.0f) {
+    return fail("--bloom: expected a strength from 0 to 1");
+  }
   if (options.sampleViewer) {
     if (options.sun) return fail("--sample-viewer turns the sun off: drop --sun " + sun);
+    if (options.settings.bloomStrength > 0.0f) return fail("--sample-viewer has no bloom: drop --bloom");
     options.sunOff = true;
     options.settings.gammaOutput = true;
     options.settings.sampleViewerBackground = true;
   }
   // Whether the user named an option (on the main command or on bench): defaults differ on lavapipe.
   auto given = [&](const char* name) { return app.count(name) > 0 || (bench->parsed() && bench->count(name) > 0); };
+  // Bloom: off unless asked for in headless and bench output (so renders and references stay as they were);
+  // the interactive window starts with a little.
+  if (!given("--bloom") && !options.headless && !options.sampleViewer && options.command == Command::Render) {
+    options.settings.bloomStrength = renderer::kWindowBloomStrength;
+  }
   if (!parseEither(vsync, "on", true, "off", false, options.vsync)) return fail("--vsync " + vsync + ": expected on or off");
   options.lightingGiven = given("--lighting");
   if (!parseEither(lighting, "fragment", renderer::LightingPath::Fragment, "compute", renderer::LightingPath::Compute,

@@ -48,7 +48,13 @@ struct RenderSettings {
   LightingPath lighting = LightingPath::Compute;
   GBufferPath gbuffer = GBufferPath::Raster;  // Visibility falls back to Raster where it cannot run
   float shadowDistance = 0.0f;  // 0: fit to the scene
+  // Bloom (passes/bloom): hdr = mix(hdr, bloom, strength), clamped to [0, 1]. 0 (the default, so headless
+  // renders, tests and references stay as they were) adds no pass; the window starts at kWindowBloomStrength.
+  float bloomStrength = 0.0f;
 };
+
+// The bloom strength the interactive window starts with unless --bloom is given.
+inline constexpr float kWindowBloomStrength = 0.04f;
 
 // Names for the CLI and the overlay; parse* return false for an unknown name.
 const char* debugViewName(std::uint32_t view);

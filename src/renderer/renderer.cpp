@@ -125,6 +125,9 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat, options.framesInFlight);
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
+  auto bloom = passes::BloomPass::create(context_);
+  if (!bloom) return bloom.error();
+  bloomPass_ = std::move(bloom).value();
   if (!context_.capabilities().visibilityBuffer) {
     log::info("visibility path unavailable: the device lacks geometryShader, storage image extended formats or "
               "storage support for a G-buffer format; the G-buffer is rasterized");
@@ -142,6 +145,7 @@ Status Renderer::resize(VkExtent2D extent) {
   if (!targets) return targets.error();
   targets_ = std::move(targets).value();
   shadowCache_.invalidate();
+  bloomPass_.releaseLevels();  // reallocated for the new extent by the next frame with bloom on
   // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
   frame::RenderGraph scratch;
   targets_.importInto(scratch, frameTargets_);
@@ -320,17 +324,23 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   // fills the view (the default scene, docs/PERF.md run 7).
   if (settings.lighting != LightingPath::Compute) skyboxPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
+  // Bloom on the final HDR image only (debug views show their buffers untouched); nothing at strength 0.
+  const float bloomStrength = settings.debugView == shared::kViewFinal ? settings.bloomStrength : 0.0f;
+  if (Status bloom = bloomPass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent, bloomStrength); !bloom) {
+    log::warn("bloom skipped: {}", bloom.error().message);
+  }
   // Tone mapping follows the lighting path: compute with compute lighting (where the output allows it).
   tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute);
 }
 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {
   targets_.rememberStates(graph, frameTargets_);
+  bloomPass_.finishFrame(graph);
   if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
 }
 
 VkDeviceSize Renderer::renderTargetBytes() const {
-  return targets_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0);
+  return targets_.bytes() + bloomPass_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0);
 }
 
 }  // namespace salamander::renderer

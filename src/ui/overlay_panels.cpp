@@ -166,6 +166,7 @@ void settingsSection(renderer::RenderSettings& settings) {
     ImGui::EndCombo();
   }
   ImGui::SliderFloat("exposure EV", &settings.exposureEv, -10.0f, 10.0f, "%.2f");
+  ImGui::SliderFloat("bloom", &settings.bloomStrength, 0.0f, 0.5f, "%.3f");  // 0: the bloom passes do not run
   ImGui::Checkbox("sun", &settings.sun.enabled);
   ImGui::SliderFloat("azimuth", &settings.sun.azimuthDegrees, -180.0f, 180.0f, "%.0f deg");
   ImGui::SliderFloat("elevation", &settings.sun.elevationDegrees, -10.0f, 90.0f, "%.1f deg");
