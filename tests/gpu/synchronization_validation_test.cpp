@@ -77,6 +77,10 @@ class SynchronizationValidationTest : public GpuTest {
     renderer::RenderSettings visibilityFragment = visibility;
     visibilityFragment.lighting = renderer::LightingPath::Fragment;
     visibilityFragment.shadowCache = false;
+    renderer::RenderSettings bloom;  // passes/bloom: its chain, then hdr read-write before the tone map
+    bloom.bloomStrength = 0.3f;
+    renderer::RenderSettings bloomFragment = bloom;
+    bloomFragment.lighting = renderer::LightingPath::Fragment;
     const Variant variants[] = {
         {"compute lighting", compute, 0},
         {"fragment lighting", fragment, 0},
@@ -86,6 +90,8 @@ class SynchronizationValidationTest : public GpuTest {
         {"fragment lighting, light count view, 200 point lights", lightCountView, 200},
         {"visibility G-buffer", visibility, 0},
         {"visibility G-buffer, fragment lighting, no shadow cache, 200 point lights", visibilityFragment, 200},
+        {"bloom, compute lighting", bloom, 0},
+        {"bloom, fragment lighting (fragment tone map)", bloomFragment, 0},
     };
     std::printf("%s: upload and bake %.1f s\n", scene.name.c_str(), secondsSince(start));
     for (const Variant& variant : variants) {
@@ -102,6 +108,7 @@ class SynchronizationValidationTest : public GpuTest {
     const output::ReadbackImage image = render.session->render(3, camera, compute);
     EXPECT_EQ(image.width, resized.width);
     (void)render.session->render(2, camera, visibility);  // the tile list resized with the targets
+    (void)render.session->render(2, camera, bloom);       // the bloom levels reallocated for odd sizes
     expectNoNewMessages(before, "after a resize");
     std::printf("%s: %zu triangles, everything in %.1f s\n", scene.name.c_str(),
                 static_cast<std::size_t>(scene.triangleCount()), secondsSince(start));
