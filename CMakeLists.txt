@@ -26,6 +26,9 @@ find_package(draco REQUIRED)
 find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression (libmeshoptimizer-dev's CMake config)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebp)
+# glTF textures: PNG through libspng, JPEG through libjpeg-turbo's TurboJPEG API (scene/image_decoding.h).
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 find_program(GLSLC glslc REQUIRED)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 
@@ -57,9 +60,9 @@ target_link_libraries(salamander_core PUBLIC spdlog::spdlog salamander_warnings 
 file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
 add_library(salamander_scene STATIC ${SCENE_SOURCES})
 target_compile_definitions(salamander_scene PRIVATE TINYGLTF_ENABLE_DRACO)
-target_include_directories(salamander_scene PRIVATE /usr/include/stb)
+target_include_directories(salamander_scene PRIVATE /usr/include/stb)  # stb_image for .hdr only (hdr_image.cpp)
 target_link_libraries(salamander_scene PUBLIC salamander_core PRIVATE draco::draco meshoptimizer::meshoptimizer
-  PkgConfig::WEBP)
+  PkgConfig::WEBP PkgConfig::SPNG PkgConfig::TURBOJPEG)
 
 # --- gpu + frame: device, allocator, RAII resources, uploads; the pass layer (render graph).
 file(GLOB_RECURSE GPU_SOURCES CONFIGURE_DEPENDS src/gpu/*.cpp src/frame/*.cpp)

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   libvulkan-dev vulkan-validationlayers mesa-vulkan-drivers glslc spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libstb-dev libdraco-dev libwebp-dev
-  libmeshoptimizer-dev
+  libmeshoptimizer-dev libspng-dev libturbojpeg0-dev zlib1g-dev
   libimgui-dev libcli11-dev libspdlog-dev libgtest-dev libbenchmark-dev
   librenderdoc-dev renderdoccmd python3-renderdoc xvfb xauth
 )

@@ -6,12 +6,14 @@ include(GoogleTest)
 get_filename_component(SALAMANDER_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared ABSOLUTE)
 
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS unit/*.cpp)
-add_executable(unit_tests ${UNIT_TEST_SOURCES} support/test_paths.cpp)
+add_executable(unit_tests ${UNIT_TEST_SOURCES} support/test_paths.cpp support/test_images.cpp)
 target_include_directories(unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # salamander_render for the CPU-only camera, culling and cascade-fitting math (tests/unit/{camera,culling,cascades}_test).
-# meshoptimizer: its encoders make the EXT_meshopt_compression test files (tests/unit/gltf_meshopt_test.cpp).
+# meshoptimizer: its encoders make the EXT_meshopt_compression test files (tests/unit/gltf_meshopt_test.cpp);
+# libspng, TurboJPEG, libwebp and zlib the decoders' inputs (support/test_images.h).
+find_package(ZLIB REQUIRED)
 target_link_libraries(unit_tests PRIVATE salamander_scene salamander_gpu salamander_render meshoptimizer::meshoptimizer
-  GTest::gtest_main)
+  GTest::gtest_main PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::WEBP ZLIB::ZLIB)
 target_compile_definitions(unit_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
   SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

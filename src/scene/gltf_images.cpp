@@ -1,40 +1,41 @@
 // glTF images: encoded bytes are gathered while parsing (nothing is decoded then) and decoded afterwards on
-// worker threads, PNG/JPEG (and the rest stb_image knows) with stb_image, WebP with libwebp. An image that is
-// missing or does not decode becomes an 8x8 magenta/black checker with Image::isFallback set and one warning:
-// a broken texture must not stop a scene from loading.
+// worker threads by scene/image_decoding.h: PNG with libspng, JPEG with libjpeg-turbo, WebP with libwebp,
+// chosen by the file's content, within its size limits; every other format is refused. An image that is
+// missing, refused or does not decode becomes an 8x8 magenta/black checker with Image::isFallback set and
+// one warning: a broken texture must not stop a scene from loading.
+//
+// Declared type: where the glTF's mimeType (else the uri's file extension) names another format than the
+// content has, the image is still decoded by its content, as browsers and so the Khronos Sample Viewer do,
+// with one warning saying so (folded into the checker's warning when it does not decode either). Each
+// image gives at most one warning.
 //
 // The worker that decodes an image also makes its mip chains, one per colour space the materials sample it
 // in (scene/mip_chain.h): on the worker threads, in parallel, and once, since the cache stores them too.
 //
 // With the texture cache (texture_cache.h) a worker looks its image up before reading or decoding it and
-// stores what it decoded with its chains; fallback checkers are never cached, so a fixed file is picked up
-// on the next load.
+// stores what it decoded with its chains. Fallback checkers are never cached, so a fixed file is picked up
+// on the next load; nor is an image that decoded with a warning (a declared type that differs, damaged
+// JPEG data), so that the warning comes on every load. An embedded image's type is checked before the
+// lookup (its bytes are in memory); a file's extension is part of its cache identity and its content of
+// its key, so a hit was stored without a warning. (Only a uri image whose glTF mimeType changed after its
+// entry was stored is not checked again.)
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <climits>
 #include <fstream>
 #include <optional>
 #include <system_error>
 #include <thread>
 
-#include <stb_image.h>
-#include <webp/decode.h>
-
 #include "core/log.h"
 #include "scene/gltf_internal.h"
-#include "scene/image_guards.h"
+#include "scene/image_decoding.h"
 #include "scene/mip_chain.h"
 
 namespace salamander::scene::gltf {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-bool isWebp(const std::vector<std::uint8_t>& bytes) {
-  return bytes.size() >= 12 && std::equal(bytes.begin(), bytes.begin() + 4, "RIFF") &&
-         std::equal(bytes.begin() + 8, bytes.begin() + 12, "WEBP");
-}
 
 // Reads a whole file; false with `problem` set when it is missing or unreadable.
 bool readFile(const std::filesystem::path& path, std::vector<std::uint8_t>& bytes, std::string& problem) {
@@ -63,57 +64,50 @@ bool readFile(const std::filesystem::path& path, std::vector<std::uint8_t>& byte
   return true;
 }
 
-// Decodes one image to RGBA8; on failure returns nothing and sets `problem`.
-std::optional<Image> decode(EncodedImage& encoded, std::string& problem) {
+// Where the glTF declares another format than the content has: what it says, e.g. "the content is JPEG,
+// its mimeType image/png says PNG"; empty when it declares nothing known or the same format.
+std::string declaredTypeMismatch(const EncodedImage& image, ImageFormat content) {
+  if (content == ImageFormat::Unknown) return {};
+  ImageFormat declared = ImageFormat::Unknown;
+  std::string declaredBy;
+  if (!image.mimeType.empty()) {
+    declared = imageFormatOfMimeType(image.mimeType);
+    declaredBy = fmt::format("its mimeType {}", image.mimeType);
+  } else if (!image.file.empty()) {
+    const std::string extension = image.file.extension().string();
+    declared = imageFormatOfExtension(extension);
+    declaredBy = fmt::format("its file extension {}", displayPath(extension));
+  }
+  if (declared == ImageFormat::Unknown || declared == content) return {};
+  return fmt::format("the content is {}, {} says {}", imageFormatName(content), declaredBy,
+                     imageFormatName(declared));
+}
+
+// Decodes one image to RGBA8. On failure returns nothing and sets `problem`; `note` gets what a decoded
+// image is warned about (empty when nothing). Each mentions a declared type that differs.
+std::optional<Image> decode(EncodedImage& encoded, std::string& problem, std::string& note) {
   if (!encoded.problem.empty()) {
     problem = encoded.problem;
     return std::nullopt;
   }
   if (!encoded.file.empty() && !readFile(encoded.file, encoded.bytes, problem)) return std::nullopt;
-  if (encoded.bytes.empty()) {
-    problem = "no image data";
+  const std::string mismatch = declaredTypeMismatch(encoded, detectImageFormat(encoded.bytes));
+  Result<DecodedImage> decoded = decodeImage(encoded.bytes);
+  encoded.bytes = {};  // the encoded copy is not needed any more; free it early
+  if (!decoded) {
+    problem = mismatch.empty() ? decoded.error().message : fmt::format("{} ({})", decoded.error().message, mismatch);
     return std::nullopt;
   }
+  DecodedImage& pixels = decoded.value();
+  if (!mismatch.empty()) {
+    note = fmt::format("{}; decoded as {} (by content, as browsers do)", mismatch, imageFormatName(pixels.format));
+  }
+  if (!pixels.note.empty()) note = note.empty() ? pixels.note : fmt::format("{}; {}", pixels.note, note);
   Image image;
   image.name = encoded.name;
-  int width = 0;
-  int height = 0;
-  if (isWebp(encoded.bytes)) {
-    std::uint8_t* pixels = WebPDecodeRGBA(encoded.bytes.data(), encoded.bytes.size(), &width, &height);
-    if (pixels == nullptr) {
-      problem = "not a decodable WebP image";
-      return std::nullopt;
-    }
-    image.rgba8.assign(pixels, pixels + static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-    WebPFree(pixels);
-  } else {
-    if (encoded.bytes.size() > static_cast<std::size_t>(INT_MAX)) {
-      problem = "image file is too large";
-      return std::nullopt;
-    }
-    if (auto jpegProblem = jpegStructureProblem(encoded.bytes)) {
-      problem = *jpegProblem;
-      return std::nullopt;
-    }
-    if (auto cleaned = pngWithoutEmptyDataChunks(encoded.bytes)) encoded.bytes = std::move(*cleaned);
-    int channels = 0;
-    stbi_uc* pixels = stbi_load_from_memory(encoded.bytes.data(), static_cast<int>(encoded.bytes.size()), &width,
-                                            &height, &channels, 4);
-    if (pixels == nullptr) {
-      const char* reason = stbi_failure_reason();
-      problem = fmt::format("not a decodable image ({})", reason != nullptr ? reason : "unknown format");
-      return std::nullopt;
-    }
-    image.rgba8.assign(pixels, pixels + static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-    stbi_image_free(pixels);
-  }
-  if (width <= 0 || height <= 0) {
-    problem = "image has no pixels";
-    return std::nullopt;
-  }
-  image.width = static_cast<std::uint32_t>(width);
-  image.height = static_cast<std::uint32_t>(height);
-  encoded.bytes = {};  // the encoded copy is not needed any more; free it early
+  image.width = pixels.width;
+  image.height = pixels.height;
+  image.rgba8 = std::move(pixels.rgba8);
   return image;
 }
 
@@ -157,9 +151,12 @@ std::vector<EncodedImage> collectImages(tinygltf::Model& model, JsonPrepass& pre
     tinygltf::Image& source = model.images[index];
     EncodedImage& encoded = images[index];
     encoded.name = source.name.empty() ? fmt::format("image {}", index) : source.name;
+    const auto mimeType = prepass.imageMimeTypes.find(static_cast<int>(index));
+    if (mimeType != prepass.imageMimeTypes.end()) encoded.mimeType = mimeType->second;
     const auto embedded = prepass.embeddedImages.find(static_cast<int>(index));
     if (embedded != prepass.embeddedImages.end()) {
       encoded.source = "data URI";
+      if (encoded.mimeType.empty()) encoded.mimeType = embedded->second.mimeType;
       encoded.bytes = std::move(embedded->second.bytes);
       encoded.problem = embedded->second.problem;
       encoded.cacheIdentity = fmt::format("{}#image {}", displayPath(container), index);
@@ -196,7 +193,8 @@ struct ImageDecoder::State {
   std::atomic<std::size_t> keptOnDisk{0};  // hits read with KeepOnDisk so far
   std::vector<EncodedImage> encoded;
   std::vector<std::optional<Image>> decoded;
-  std::vector<std::string> problems;
+  std::vector<std::string> problems;  // why an image did not decode (it becomes the checker)
+  std::vector<std::string> notes;     // what a decoded image is warned about (see decode())
   std::vector<CacheOutcome> cacheOutcomes;
   TextureCacheStatistics cacheStatistics;
   std::atomic<std::size_t> next{0};
@@ -206,8 +204,6 @@ struct ImageDecoder::State {
   std::vector<std::thread> workers;         // declared last: joined before the rest is destroyed
 
   void work(std::size_t worker) {
-    // Another module could set stb's global vertical flip; glTF images are never flipped.
-    stbi_set_flip_vertically_on_load_thread(0);
     while (!cancelled.load(std::memory_order_relaxed)) {
       const std::size_t index = next.fetch_add(1);
       if (index >= encoded.size()) break;
@@ -236,14 +232,18 @@ struct ImageDecoder::State {
       image.bytes = {};
       return placeholder;
     }
-    if (cache == nullptr || !image.problem.empty()) return decode(image, problems[index]);
+    std::string& problem = problems[index];
+    std::string& note = notes[index];
+    if (cache == nullptr || !image.problem.empty()) return decode(image, problem, note);
     std::optional<TextureCacheKey> key;
     if (!image.cacheIdentity.empty()) {
+      // In memory: a declared type that differs is seen now, and such an image is not cached (see the top).
+      if (!declaredTypeMismatch(image, detectImageFormat(image.bytes)).empty()) return decode(image, problem, note);
       key = textureCacheKeyForBytes(image.cacheIdentity, image.bytes);
     } else if (!image.file.empty()) {
       key = textureCacheKeyForFile(image.file);  // nothing for a missing file: decode() reports it
     }
-    if (!key) return decode(image, problems[index]);
+    if (!key) return decode(image, problem, note);
     key->colorSpaces = image.colorSpaces;
     CacheOutcome& outcome = cacheOutcomes[index];
     Image cached;
@@ -263,10 +263,11 @@ struct ImageDecoder::State {
     } else {
       outcome.corruptProblem.clear();
     }
-    std::optional<Image> result = decode(image, problems[index]);
+    std::optional<Image> result = decode(image, problem, note);
     if (!result) return result;
     generateMipChains(*result, image.colorSpaces);
-    if (key->settled) outcome.written = cache->write(*key, *result, &outcome.writeProblem);
+    // Not with a note: its warning must come again on the next load, which a hit would skip.
+    if (key->settled && note.empty()) outcome.written = cache->write(*key, *result, &outcome.writeProblem);
     return result;
   }
 
@@ -286,6 +287,7 @@ ImageDecoder::ImageDecoder(std::vector<EncodedImage> images, unsigned threadCoun
   state.encoded = std::move(images);
   state.decoded.resize(state.encoded.size());
   state.problems.resize(state.encoded.size());
+  state.notes.resize(state.encoded.size());
   state.cacheOutcomes.resize(state.encoded.size());
   state.start = Clock::now();
   const std::size_t workerCount = std::min<std::size_t>(std::max(threadCount, 1u), state.encoded.size());
@@ -337,11 +339,14 @@ double ImageDecoder::finish(std::vector<Image>& images, Warnings& warnings) {
   images.clear();
   images.reserve(state.encoded.size());
   for (std::size_t index = 0; index < state.encoded.size(); ++index) {
+    const EncodedImage& encoded = state.encoded[index];
     if (state.decoded[index]) {
+      if (!state.notes[index].empty()) {
+        warnings.add(fmt::format("image {} '{}' ({}): {}", index, encoded.name, encoded.source, state.notes[index]));
+      }
       images.push_back(std::move(*state.decoded[index]));
       continue;
     }
-    const EncodedImage& encoded = state.encoded[index];
     warnings.add(fmt::format("image {} '{}' ({}): {}; using a magenta/black checker instead", index, encoded.name,
                              encoded.source, state.problems[index]));
     images.push_back(makeCheckerImage(encoded.name));

@@ -115,6 +115,7 @@ struct JsonPrepass {
   // Buffers only compressed bufferViews refer to (EXT_meshopt_compression fallback buffers): not loaded,
   // tinygltf gets a 1-byte placeholder for each.
   std::vector<int> placeholderBuffers;
+  std::map<int, std::string> imageMimeTypes;           // image index -> its mimeType, where it has one
 };
 
 // The pre-pass. `binary`: the JSON is a .glb's (whose buffer 0 without a uri is the BIN chunk). An
@@ -234,6 +235,9 @@ struct EncodedImage {
   std::filesystem::path file;  // read by the worker when not empty
   std::vector<std::uint8_t> bytes;
   std::string problem;  // known before decoding (bad data URI, bad bufferView): becomes the checker
+  // What the glTF says the image is: its mimeType (for a data URI, the URI's media type when the image has
+  // none); empty when not given, and then a file's extension says it. Compared with the content only.
+  std::string mimeType;
   // The texture cache identity of an embedded image ("<container>#image N"); empty for a file, whose
   // cache key is its own path, size and modification time.
   std::string cacheIdentity;

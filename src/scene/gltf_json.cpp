@@ -161,12 +161,17 @@ Status takeDracoPrimitives(Json& document, JsonPrepass& prepass) {
 
 // Decodes image data URIs ourselves and hands tinygltf a placeholder URI instead (it fails the whole load on
 // one it cannot decode, e.g. image/webp; with TINYGLTF_NO_EXTERNAL_IMAGE it only stores the placeholder).
+// Also records every image's mimeType (tinygltf keeps it only for bufferView images).
 void takeEmbeddedImages(Json& document, JsonPrepass& prepass) {
   const auto images = document.find("images");
   if (images == document.end() || !images->is_array()) return;
   for (std::size_t index = 0; index < images->size(); ++index) {
     Json& image = (*images)[index];
     if (!image.is_object()) continue;
+    const auto mimeType = image.find("mimeType");
+    if (mimeType != image.end() && mimeType->is_string()) {
+      prepass.imageMimeTypes.emplace(static_cast<int>(index), mimeType->get<std::string>());
+    }
     const auto uri = image.find("uri");
     if (uri == image.end() || !uri->is_string()) continue;
     const std::string& text = uri->get_ref<const std::string&>();

@@ -4,7 +4,8 @@
 // of count 0 at end of data never terminates), and it allocates from the header's size before reading
 // any pixels. Whatever reaches stb is therefore a complete, well-formed stream behind a canonical header.
 
-// The single translation unit that compiles stb_image (the glTF loader includes the header only).
+// The single translation unit that compiles stb_image. It reads .hdr here and, for src/output/image_file.cpp,
+// PNG files the tools and tests compare against; glTF textures never reach it (scene/image_decoding.h).
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_FAILURE_USERMSG
 #pragma GCC diagnostic push

@@ -40,7 +40,9 @@ namespace salamander::scene {
 // Bumped whenever the entry layout or the decoded content of a given source can change (decoder
 // settings, channel order): entries of another version are ignored and rewritten.
 // 2: mip chains per colour space after level 0 (1 held level 0 only).
-inline constexpr std::uint32_t kTextureCacheFormatVersion = 2;
+// 3: PNG decoded by libspng and JPEG by libjpeg-turbo instead of stb_image (JPEG pixels differ slightly:
+//    another IDCT and chroma upsampling), so entries stb_image decoded are not reused.
+inline constexpr std::uint32_t kTextureCacheFormatVersion = 3;
 
 // Past this total size, loadGltf deletes the least recently used entries (see TextureCache::trim).
 inline constexpr std::uint64_t kTextureCacheDefaultLimitBytes = 4ull << 30;

@@ -24,7 +24,7 @@ namespace salamander::fuzz {
 
 enum class Target {
   Gltf,   // the bytes are a .gltf or .glb (the loader tells them apart by the "glTF" magic)
-  Image,  // the bytes are the only texture of a fixed, valid .gltf: PNG, JPEG, WebP, anything stb_image reads
+  Image,  // the bytes are the only texture of a fixed, valid .gltf: PNG, JPEG or WebP (anything else is refused)
   Hdr,    // the bytes are a Radiance .hdr
 };
 

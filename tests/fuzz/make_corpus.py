@@ -22,7 +22,7 @@ def write(kind, name, data):
         stream.write(data if isinstance(data, bytes) else data.encode())
 
 
-# --- PNG: chunks with real CRCs, so that mutations start from files stb_image accepts.
+# --- PNG: chunks with real CRCs, so that mutations start from files libspng accepts.
 def png_chunk(kind, payload):
     return struct.pack(">I", len(payload)) + kind + payload + struct.pack(">I", zlib.crc32(kind + payload))
 
@@ -41,6 +41,79 @@ write("image", "rgba_2x2.png", png(2, 2, 6, rgba_rows))
 write("image", "gray_3x1.png", png(3, 1, 0, [bytes([0, 128, 255])]))
 write("image", "palette_2x1.png", png(2, 1, 3, [bytes([0, 1])], palette=bytes([255, 0, 0, 0, 0, 255])))
 write("image", "rgb16_1x1.png", png(1, 1, 2, [bytes([1, 2, 3, 4, 5, 6])], bit_depth=16))
+
+
+# --- JPEG: baseline and progressive files built marker by marker, every block flat (DC difference 0, then
+# end of block) with Huffman tables of one code each: valid for libjpeg-turbo, a few hundred bytes, and
+# through its marker, table, frame and scan parsing, which the mutations then explore.
+def jpeg_segment(marker, payload):
+    return bytes([0xFF, marker]) + struct.pack(">H", len(payload) + 2) + payload
+
+
+def jpeg(width, height, components, progressive=False):
+    """components: (id, horizontal, vertical sampling) each; all use quantisation table 0, Huffman tables 0."""
+    def blocks(horizontal, vertical, interleaved):
+        h_max = max(c[1] for c in components)
+        v_max = max(c[2] for c in components)
+        if interleaved and len(components) > 1:
+            mcus = -(-width // (8 * h_max)) * -(-height // (8 * v_max))
+            return mcus * sum(c[1] * c[2] for c in components)
+        return -(-(-(-width * horizontal // h_max)) // 8) * -(-(-(-height * vertical // v_max)) // 8)
+
+    def scan(selected, start, end, bits):
+        header = bytes([len(selected)]) + b"".join(bytes([c[0], 0x00]) for c in selected) + bytes([start, end, 0])
+        entropy = bytes(bits // 8) + (bytes([0xFF >> (bits % 8)]) if bits % 8 else b"")  # zero bits, then 1-padding
+        return jpeg_segment(0xDA, header) + entropy
+
+    one_code = bytes([1] + [0] * 15)
+    data = b"\xff\xd8" + jpeg_segment(0xDB, b"\x00" + bytes([1] * 64))
+    frame = struct.pack(">BHHB", 8, height, width, len(components))
+    frame += b"".join(bytes([c[0], (c[1] << 4) | c[2], 0]) for c in components)
+    data += jpeg_segment(0xC2 if progressive else 0xC0, frame)
+    data += jpeg_segment(0xC4, b"\x00" + one_code + b"\x00" + b"\x10" + one_code + b"\x00")  # DC: category 0; AC: EOB
+    if progressive:
+        data += scan(components, 0, 0, blocks(1, 1, True))  # DC first scan: one bit a block
+        for component in components:  # AC scans are one component each: one EOB bit a block
+            data += scan([component], 1, 63, blocks(component[1], component[2], False))
+    else:
+        data += scan(components, 0, 63, 2 * blocks(1, 1, True))  # DC difference and EOB: two bits a block
+    return data + b"\xff\xd9"
+
+
+write("image", "grey_8x8.jpg", jpeg(8, 8, [(1, 1, 1)]))
+write("image", "ycbcr420_24x16.jpg", jpeg(24, 16, [(1, 2, 2), (2, 1, 1), (3, 1, 1)]))
+write("image", "progressive_16x16.jpg", jpeg(16, 16, [(1, 2, 2), (2, 1, 1), (3, 1, 1)], progressive=True))
+
+
+# --- WebP: a lossless (VP8L) 3x2 image of one colour, written bit by bit: five "simple" prefix codes of one
+# symbol each, so the pixels take no bits at all.
+def webp_lossless(width, height, argb):
+    bits = []
+
+    def put(value, count):
+        bits.extend((value >> index) & 1 for index in range(count))
+
+    put(width - 1, 14)
+    put(height - 1, 14)
+    put(1, 1)  # alpha is used
+    put(0, 3)  # version 0
+    put(0, 1)  # no transform
+    put(0, 1)  # no colour cache
+    put(0, 1)  # no meta prefix codes
+    alpha, red, green, blue = argb
+    for symbol in (green, red, blue, alpha, 0):  # green (+ lengths), red, blue, alpha, distance
+        put(1, 1)  # simple code
+        put(0, 1)  # one symbol
+        put(1, 1)  # of 8 bits
+        put(symbol, 8)
+    bits += [0] * (-len(bits) % 8)
+    stream = b"\x2f" + bytes(sum(bit << index for index, bit in enumerate(bits[start:start + 8]))
+                              for start in range(0, len(bits), 8))
+    chunk = b"VP8L" + struct.pack("<I", len(stream)) + stream + b"\x00" * (len(stream) % 2)
+    return b"RIFF" + struct.pack("<I", 4 + len(chunk)) + b"WEBP" + chunk
+
+
+write("image", "lossless_3x2.webp", webp_lossless(3, 2, (200, 10, 120, 230)))
 
 # --- glTF: one triangle, as .gltf with a data URI and as .glb; a textured variant; one with lights/cameras.
 positions = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)

@@ -1,7 +1,7 @@
 // A generated bad-input corpus beyond gltf_bad_input_test.cpp and hdr_image_test.cpp (which cover malformed
 // JSON, wrong magic, truncated .glb/.bin/.hdr, 2^31 buffer lengths, negative offsets, NaN/Inf, cycles and
 // non-UTF-8 .gltf paths): broken textures (truncated and garbled PNG/JPEG made here with stb_image_write,
-// 100000x100000 image headers), overflowing strides and huge counts, huge image bufferViews, non-UTF-8
+// 100000x100000 image headers; image_decoding_test.cpp and gltf_textures_test.cpp test the decoders), overflowing strides and huge counts, huge image bufferViews, non-UTF-8
 // texture and .hdr paths; then the `salamander` binary itself on bad files (exit status != 0 and a message
 // naming the file, or the documented fallback with a warning); then the fuzzers' committed corpus and
 // regression inputs (tests/fuzz), replayed so that every crash a fuzzer ever found stays fixed. This suite
@@ -31,6 +31,7 @@
 #include "unit/peak_resident.h"
 #include "scene/gltf_loader.h"
 #include "scene/hdr_image.h"
+#include "support/test_images.h"
 
 namespace salamander::scene {
 namespace {
@@ -119,11 +120,13 @@ void putBigEndian16(Bytes& bytes, std::size_t offset, std::uint16_t value) {
   bytes.at(offset + 1) = static_cast<std::uint8_t>(value);
 }
 
-// A PNG whose IHDR claims width x height (stb_image ignores CRCs, so the data stays the 16x16 one).
+// A PNG whose IHDR claims width x height, with its CRC made to match (the data stays the 16x16 one).
 Bytes pngClaiming(std::uint32_t width, std::uint32_t height) {
   Bytes png = makePng();
   putBigEndian32(png, 16, width);  // signature (8) + chunk length (4) + "IHDR" (4)
   putBigEndian32(png, 20, height);
+  const Bytes header = test::pngChunk("IHDR", std::span<const std::uint8_t>(png).subspan(16, 13));
+  std::copy(header.begin(), header.end(), png.begin() + 8);
   return png;
 }
 
@@ -158,10 +161,12 @@ fs::path writeTexturedScene(const fs::path& directory, const std::string& textur
 }
 
 // Loads the textured scene with `texture` as its image file: the load must succeed; the image must either
-// decode to a consistent size, or be the fallback checker with one warning naming the file.
+// decode to a consistent size (with at most one warning, naming the file: a declared type that differs, or
+// damaged JPEG data), or be the fallback checker with one warning naming the file.
 struct TextureOutcome {
   bool fallback = false;
   std::uint32_t width = 0;
+  std::vector<std::string> warnings;
 };
 TextureOutcome loadWithTexture(const fs::path& directory, const std::string& fileName, const Bytes& texture) {
   writeBytes(directory / fileName, texture);
@@ -177,32 +182,42 @@ TextureOutcome loadWithTexture(const fs::path& directory, const std::string& fil
     EXPECT_EQ(scene.warnings.size(), 1u);
     if (!scene.warnings.empty()) EXPECT_CONTAINS(scene.warnings[0], fileName);
   } else {
-    EXPECT_TRUE(scene.warnings.empty());
+    EXPECT_LE(scene.warnings.size(), 1u);
+    if (!scene.warnings.empty()) EXPECT_CONTAINS(scene.warnings[0], fileName);
   }
-  return {image.isFallback, image.width};
+  return {image.isFallback, image.width, scene.warnings};
 }
 
 TEST(BadTextures, TheGeneratedImagesDecode) {
   const fs::path directory = scratchDirectory();
-  EXPECT_FALSE(loadWithTexture(directory, "gradient.png", makePng()).fallback);
+  const TextureOutcome png = loadWithTexture(directory, "gradient.png", makePng());
+  EXPECT_FALSE(png.fallback);
+  EXPECT_TRUE(png.warnings.empty());
   const TextureOutcome jpeg = loadWithTexture(directory, "gradient.jpg", makeJpeg());
   EXPECT_FALSE(jpeg.fallback);
   EXPECT_EQ(jpeg.width, 16u);
-  // A .jpg that is really a PNG: images are recognised by content, not by name.
-  EXPECT_FALSE(loadWithTexture(directory, "actually_png.jpg", makePng()).fallback);
+  EXPECT_TRUE(jpeg.warnings.empty());
+  // A .jpg that is really a PNG: images are decoded by content, not by name, with one warning saying so.
+  const TextureOutcome mislabelled = loadWithTexture(directory, "actually_png.jpg", makePng());
+  EXPECT_FALSE(mislabelled.fallback);
+  ASSERT_EQ(mislabelled.warnings.size(), 1u);
+  EXPECT_CONTAINS(mislabelled.warnings[0], "the content is PNG, its file extension .jpg says JPEG");
 }
 
 TEST(BadTextures, TruncatedPngFallsBack) {
   const fs::path directory = scratchDirectory();
   const Bytes png = makePng();
   ASSERT_GT(png.size(), 60u);
-  // Inside the signature, inside IHDR, just after IHDR, inside IDAT, without IEND's last bytes.
+  // Inside the signature, inside IHDR, just after IHDR, inside IDAT.
   for (const std::size_t length : {std::size_t{4}, std::size_t{8}, std::size_t{20}, std::size_t{33},
-                                   png.size() / 2, png.size() - 13}) {
+                                   png.size() / 2}) {
     SCOPED_TRACE(length);
     EXPECT_TRUE(loadWithTexture(directory, "truncated.png", prefix(png, length)).fallback);
   }
-  // Only the 4-byte CRC of IEND missing: stb_image stops at IEND's type and accepts it; either is fine.
+  // Cut after the whole zlib stream of the pixels (inside the last IDAT's CRC, or IEND's): libspng stops
+  // reading where the image data ends, which zlib's checksum has verified, so these decode (libpng too);
+  // loadWithTexture checks that the result is consistent either way.
+  (void)loadWithTexture(directory, "no_idat_crc.png", prefix(png, png.size() - 13));
   (void)loadWithTexture(directory, "no_iend_crc.png", prefix(png, png.size() - 4));
 }
 
@@ -225,8 +240,9 @@ TEST(BadTextures, GarbledPngFallsBackOrDecodes) {
 
 TEST(BadTextures, HugeOrEmptyPngHeadersFallBackWithoutAllocating) {
   const fs::path directory = scratchDirectory();
-  // 100000 x 100000 RGBA would be 40 GB: refused from the header, before any allocation. The others are
-  // within stb_image's limits but their 16x16 data is far too short: refused after the data is inflated.
+  // 100000 x 100000 RGBA would be 40 GB: refused from the header, before any allocation, as are the sides
+  // past 16384, the sides of 0 and 8192 x 8192 from a file of a few hundred bytes (the decode budget,
+  // scene/image_decoding.h).
   for (const auto& [width, height] : std::vector<std::pair<std::uint32_t, std::uint32_t>>{
            {100000, 100000}, {0x7FFFFFFF, 1}, {1, 0x7FFFFFFF}, {0, 16}, {16, 0}, {8192, 8192}}) {
     SCOPED_TRACE(fmt::format("{}x{}", width, height));
@@ -244,8 +260,8 @@ TEST(BadTextures, TruncatedAndGarbledJpegNeverCrash) {
     SCOPED_TRACE(length);
     EXPECT_TRUE(loadWithTexture(directory, "truncated.jpg", prefix(jpeg, length)).fallback);
   }
-  // Inside the entropy-coded scan, stb_image pads with zeros and decodes a damaged 16x16 image: the
-  // documented result is an image of the right size (damaged), not a failure. Either way, no crash.
+  // Inside the entropy-coded scan, libjpeg-turbo fills the rest and warns: the documented result is an
+  // image of the right size (damaged) with one warning, not a failure. Either way, no crash.
   for (const std::size_t length : {jpeg.size() / 2, jpeg.size() - 2}) {
     SCOPED_TRACE(length);
     const TextureOutcome outcome = loadWithTexture(directory, "cut_scan.jpg", prefix(jpeg, length));
@@ -271,7 +287,7 @@ TEST(BadTextures, HugeOrEmptyJpegHeadersFallBack) {
     putBigEndian16(broken, frame + 7, width);
     SCOPED_TRACE(fmt::format("{}x{}", width, height));
     const TextureOutcome outcome = loadWithTexture(directory, "huge.jpg", broken);
-    // 65535^2 and 40000^2 exceed stb_image's 2^30-byte decode limit; a zero side is no image.
+    // 65535^2 and 40000^2 exceed the 16384-pixel side limit; a zero side is no image.
     EXPECT_TRUE(outcome.fallback);
   }
 }
