@@ -28,6 +28,7 @@
 #include <thread>
 
 #include "core/log.h"
+#include "scene/fresh_memory.h"
 #include "scene/gltf_internal.h"
 #include "scene/image_decoding.h"
 #include "scene/mip_chain.h"
@@ -56,7 +57,7 @@ bool readFile(const std::filesystem::path& path, std::vector<std::uint8_t>& byte
     problem = "file cannot be read";
     return false;
   }
-  bytes.resize(static_cast<std::size_t>(size));
+  bytes = freshBytes(static_cast<std::size_t>(size));
   if (size > 0 && !stream.read(reinterpret_cast<char*>(bytes.data()), size)) {
     problem = "file cannot be read";
     return false;

@@ -8,6 +8,8 @@
 #include <turbojpeg.h>
 #include <webp/decode.h>
 
+#include "scene/fresh_memory.h"
+
 namespace salamander::scene {
 namespace {
 
@@ -24,13 +26,14 @@ std::uint32_t bigEndian32(std::span<const std::uint8_t> bytes, std::size_t offse
          (std::uint32_t{bytes[offset + 2]} << 8) | bytes[offset + 3];
 }
 
-// The pixels of a checked width x height image, allocated only now (the limits hold).
+// The pixels of a checked width x height image, allocated only now (the limits hold), for the decoder to
+// write straight into (no copy).
 DecodedImage allocate(ImageFormat format, std::uint32_t width, std::uint32_t height) {
   DecodedImage image;
   image.format = format;
   image.width = width;
   image.height = height;
-  image.rgba8.resize(std::size_t{width} * height * 4);
+  image.rgba8 = freshBytes(std::size_t{width} * height * 4);
   return image;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "scene/fresh_memory.h"
 
 namespace salamander::scene {
 namespace {
@@ -172,7 +173,7 @@ std::vector<std::uint8_t> generateMipChain(std::uint32_t width, std::uint32_t he
                                            std::span<const std::uint8_t> levelZero, ColorSpace colorSpace) {
   SALAMANDER_CHECK(levelZero.size() == std::size_t{width} * height * 4, "mip level 0 does not match its size");
   const std::vector<MipLevel> levels = mipLevelsBelowZero(width, height);
-  std::vector<std::uint8_t> chain(mipChainBytes(width, height));
+  std::vector<std::uint8_t> chain = freshBytes(mipChainBytes(width, height));
   const std::uint8_t* source = levelZero.data();
   std::uint32_t sourceWidth = width;
   std::uint32_t sourceHeight = height;

@@ -4,7 +4,6 @@
 #include "scene/texture_cache.h"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -23,6 +22,7 @@
 #include <fmt/format.h>
 
 #include "scene/cache_file.h"
+#include "scene/fresh_memory.h"
 #include "scene/mip_chain.h"
 
 namespace salamander::scene {
@@ -153,22 +153,6 @@ class StreamingChecksum {
   std::size_t pendingSize_ = 0;
   std::uint64_t total_ = 0;
 };
-
-// Prepares a fresh allocation that is about to be filled. First-touch page faults, not copying, dominate
-// filling hundreds of MiB of new memory (several times the copy itself on a virtual machine, where each
-// fault traps): ask for transparent huge pages (one fault instead of 512), then pre-fault the whole range
-// in one system call (MADV_POPULATE_WRITE, Linux 5.14). Both are advice: an older kernel ignores them.
-void prepareForFilling(void* data, std::size_t size) {
-  auto advise = [data, size](std::uintptr_t alignment, int advice) {
-    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + alignment - 1) & ~(alignment - 1);
-    const auto end = (reinterpret_cast<std::uintptr_t>(data) + size) & ~(alignment - 1);
-    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, advice);
-  };
-  advise(std::uintptr_t{2} << 20, MADV_HUGEPAGE);
-#ifdef MADV_POPULATE_WRITE
-  advise(std::uintptr_t{4096}, MADV_POPULATE_WRITE);
-#endif
-}
 
 }  // namespace
 
