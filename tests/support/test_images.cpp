@@ -14,7 +14,9 @@ namespace salamander::test {
 namespace {
 
 void putBigEndian32(Bytes& out, std::size_t offset, std::uint32_t value) {
-  for (std::size_t index = 0; index < 4; ++index) out[offset + index] = static_cast<std::uint8_t>(value >> (24 - 8 * index));
+  for (std::size_t index = 0; index < 4; ++index) {
+    out[offset + index] = static_cast<std::uint8_t>(value >> (24 - 8 * index));
+  }
 }
 
 void check(int error, const char* what) {
@@ -80,7 +82,9 @@ Bytes pngChunk(std::string_view type, std::span<const std::uint8_t> data) {
   // Sized first and written in place (GCC 12 reports false overreads for inserts into a growing vector).
   Bytes chunk(12 + data.size());
   putBigEndian32(chunk, 0, static_cast<std::uint32_t>(data.size()));
-  for (std::size_t index = 0; index < 4 && index < type.size(); ++index) chunk[4 + index] = static_cast<std::uint8_t>(type[index]);
+  for (std::size_t index = 0; index < 4 && index < type.size(); ++index) {
+    chunk[4 + index] = static_cast<std::uint8_t>(type[index]);
+  }
   if (!data.empty()) std::memcpy(chunk.data() + 8, data.data(), data.size());
   const auto crc = static_cast<std::uint32_t>(crc32(0, chunk.data() + 4, static_cast<uInt>(4 + data.size())));
   putBigEndian32(chunk, 8 + data.size(), crc);

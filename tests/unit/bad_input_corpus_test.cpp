@@ -1,8 +1,9 @@
 // A generated bad-input corpus beyond gltf_bad_input_test.cpp and hdr_image_test.cpp (which cover malformed
 // JSON, wrong magic, truncated .glb/.bin/.hdr, 2^31 buffer lengths, negative offsets, NaN/Inf, cycles and
 // non-UTF-8 .gltf paths): broken textures (truncated and garbled PNG/JPEG made here with stb_image_write,
-// 100000x100000 image headers; image_decoding_test.cpp and gltf_textures_test.cpp test the decoders), overflowing strides and huge counts, huge image bufferViews, non-UTF-8
-// texture and .hdr paths; then the `salamander` binary itself on bad files (exit status != 0 and a message
+// 100000x100000 image headers; the decoders themselves are in image_decoding_test.cpp and
+// gltf_textures_test.cpp), overflowing strides and huge counts, huge image bufferViews, non-UTF-8 texture and
+// .hdr paths; then the `salamander` binary itself on bad files (exit status != 0 and a message
 // naming the file, or the documented fallback with a warning); then the fuzzers' committed corpus and
 // regression inputs (tests/fuzz), replayed so that every crash a fuzzer ever found stays fixed. This suite
 // also runs under ASan+UBSan (build-asan, see the Makefile): none of these may crash, hang or allocate

@@ -190,7 +190,9 @@ TEST(PngDecoding, Adam7InterlacedGivesTheSamePixels) {
   constexpr std::uint32_t kWidth = 13;
   constexpr std::uint32_t kHeight = 7;
   Bytes pixels(kWidth * kHeight * 4);
-  for (std::size_t index = 0; index < pixels.size(); ++index) pixels[index] = static_cast<std::uint8_t>(index * 37 + 11);
+  for (std::size_t index = 0; index < pixels.size(); ++index) {
+    pixels[index] = static_cast<std::uint8_t>(index * 37 + 11);
+  }
   const Bytes interlaced = test::encodePng(
       {.width = kWidth, .height = kHeight, .colorType = 6, .bitDepth = 8, .interlaced = true}, pixels);
   EXPECT_EQ(interlaced[28], 1);  // IHDR's interlace method
@@ -221,7 +223,8 @@ TEST(PngDecoding, AMaximallyCompressedGreyImageIsWithinTheBudget) {
   EXPECT_GT(ratio, 2048.0) << uniform.size() << " bytes";
   EXPECT_LT(ratio, static_cast<double>(kDecodeBudgetPerEncodedByte));
   const DecodedImage image = decoded(uniform, kSide, kSide);
-  EXPECT_TRUE(std::all_of(image.rgba8.begin(), image.rgba8.end(), [&](std::uint8_t value) { return value == 200 || value == 255; }));
+  EXPECT_TRUE(std::all_of(image.rgba8.begin(), image.rgba8.end(),
+                          [](std::uint8_t value) { return value == 200 || value == 255; }));
   EXPECT_EQ(texels(image).back(), (Rgba{200, 200, 200, 255}));
 }
 
@@ -319,7 +322,9 @@ TEST(JpegDecoding, CmykIsConvertedAsAdobeInvertedCmyk) {
       // Stored (inverted) values: 255 is no ink. K from 255 down to ~130 across the image.
       const std::array<int, 4> stored = {static_cast<int>(120 + x * 4), static_cast<int>(250 - y * 3), 200,
                                          static_cast<int>(255 - (x + y) * 2)};
-      for (int channel = 0; channel < 4; ++channel) cmyk[(y * kSide + x) * 4 + channel] = static_cast<std::uint8_t>(stored[channel]);
+      for (int channel = 0; channel < 4; ++channel) {
+        cmyk[(y * kSide + x) * 4 + channel] = static_cast<std::uint8_t>(stored[channel]);
+      }
       for (int channel = 0; channel < 3; ++channel) {
         expected.push_back(static_cast<std::uint8_t>((stored[channel] * stored[3] + 127) / 255));
       }
