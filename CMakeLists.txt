@@ -60,7 +60,6 @@ target_link_libraries(salamander_core PUBLIC spdlog::spdlog salamander_warnings 
 file(GLOB_RECURSE SCENE_SOURCES CONFIGURE_DEPENDS src/scene/*.cpp)
 add_library(salamander_scene STATIC ${SCENE_SOURCES})
 target_compile_definitions(salamander_scene PRIVATE TINYGLTF_ENABLE_DRACO)
-target_include_directories(salamander_scene PRIVATE /usr/include/stb)  # stb_image for .hdr only (hdr_image.cpp)
 target_link_libraries(salamander_scene PUBLIC salamander_core PRIVATE draco::draco meshoptimizer::meshoptimizer
   PkgConfig::WEBP PkgConfig::SPNG PkgConfig::TURBOJPEG)
 

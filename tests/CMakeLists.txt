@@ -27,7 +27,7 @@ if(GPU_TEST_SOURCES)
   add_executable(gpu_tests ${GPU_TEST_SOURCES} support/test_paths.cpp support/gpu_test_support.cpp
     support/render_helpers.cpp support/image_metrics.cpp)
   target_include_directories(gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(gpu_tests PRIVATE salamander_render GTest::gtest_main)
+  target_link_libraries(gpu_tests PRIVATE salamander_render GTest::gtest_main PkgConfig::SPNG)
   target_compile_definitions(gpu_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
     SALAMANDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")

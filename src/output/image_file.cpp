@@ -4,7 +4,9 @@
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #include <stb_image_write.h>
-#include <stb_image.h>
+
+#include "core/files.h"
+#include "scene/image_decoding.h"
 
 namespace salamander::output {
 
@@ -25,15 +27,12 @@ Status writePng(const std::filesystem::path& path, std::uint32_t width, std::uin
 }
 
 Result<ReadbackImage> readPng(const std::filesystem::path& path) {
-  int width = 0;
-  int height = 0;
-  int channels = 0;
-  stbi_uc* pixels = stbi_load(path.c_str(), &width, &height, &channels, 4);
-  if (!pixels) return makeError("{}: cannot read image: {}", path.string(), stbi_failure_reason());
-  ReadbackImage image{.width = static_cast<std::uint32_t>(width), .height = static_cast<std::uint32_t>(height)};
-  image.rgba8.assign(pixels, pixels + static_cast<std::size_t>(width) * height * 4);
-  stbi_image_free(pixels);
-  return image;
+  auto bytes = readBinaryFile(path);
+  if (!bytes) return bytes.error();
+  // The same hardened decoder as glTF textures (libspng for PNG; JPEG and WebP read too).
+  auto decoded = scene::decodeImage(*bytes);
+  if (!decoded) return makeError("{}: cannot read image: {}", path.string(), decoded.error().message);
+  return ReadbackImage{.width = decoded->width, .height = decoded->height, .rgba8 = std::move(decoded->rgba8)};
 }
 
 float srgbToLinear(float encoded) {

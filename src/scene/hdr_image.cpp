@@ -1,24 +1,7 @@
-// Radiance .hdr reading and writing. stb_image decodes the pixels, but only after this file has parsed
-// the header and walked the whole pixel stream itself: stb_image 2.27 reads zeros past the end of its
-// input without reporting it (a truncated file decodes "successfully" into black, and a run-length dump
-// of count 0 at end of data never terminates), and it allocates from the header's size before reading
-// any pixels. Whatever reaches stb is therefore a complete, well-formed stream behind a canonical header.
-
-// The single translation unit that compiles stb_image. It reads .hdr here and, for src/output/image_file.cpp,
-// PNG files the tools and tests compare against; glTF textures never reach it (scene/image_decoding.h).
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_FAILURE_USERMSG
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wimplicit-fallthrough"
-#pragma GCC diagnostic ignored "-Wunused-but-set-variable"
-#include <stb_image.h>
-#pragma GCC diagnostic pop
-
+// Radiance .hdr reading and writing, entirely here: the header is parsed, then the whole pixel stream is
+// walked and checked (flat RGBE, or the "new" per-channel run-length encoding) before the image is
+// allocated, so a truncated or malformed file is an error naming it, never black pixels or a huge
+// allocation from a header alone; then the same walk decodes it.
 #include "scene/hdr_image.h"
 
 #include <algorithm>
@@ -128,11 +111,13 @@ Result<HdrLayout> parseHeader(std::span<const std::uint8_t> bytes, const std::st
   return layout;
 }
 
-// Walks the pixel stream exactly as stb_image will decode it and returns its length in bytes, or an Error
-// for truncated or malformed data. Widths of 8..32767 use the "new" per-channel run-length encoding when
-// the scanline starts with the 2,2,hi,lo marker; a first scanline without the marker means a flat file.
-Result<std::size_t> measurePixelStream(std::span<const std::uint8_t> data, const HdrLayout& layout,
-                                       const std::string& name) {
+// Walks the pixel stream and returns its length in bytes, or an Error for truncated or malformed data.
+// Widths of 8..32767 use the "new" per-channel run-length encoding when the scanline starts with the
+// 2,2,hi,lo marker; a first scanline without the marker means a flat file (RGBE quadruples). With `rgbe`
+// (width x height x 4 bytes, only for a stream this walk has already accepted) it also writes each pixel's
+// R, G, B and exponent bytes there, in file order.
+Result<std::size_t> walkPixelStream(std::span<const std::uint8_t> data, const HdrLayout& layout,
+                                    const std::string& name, std::uint8_t* rgbe = nullptr) {
   const std::size_t width = layout.width;
   const std::size_t flatBytes = width * layout.height * 4;
   const auto truncated = [&](std::size_t row) {
@@ -141,6 +126,7 @@ Result<std::size_t> measurePixelStream(std::span<const std::uint8_t> data, const
   const bool runLengthPossible = width >= 8 && width < 32768;
   if (!runLengthPossible || data.size() < 4 || data[0] != 2 || data[1] != 2 || (data[2] & 0x80) != 0) {
     if (data.size() < flatBytes) return truncated(data.size() / (width * 4));
+    if (rgbe != nullptr) std::memcpy(rgbe, data.data(), flatBytes);
     return flatBytes;
   }
   std::size_t position = 0;
@@ -156,7 +142,8 @@ Result<std::size_t> measurePixelStream(std::span<const std::uint8_t> data, const
                        width);
     }
     position += 4;
-    for (int channel = 0; channel < 4; ++channel) {
+    std::uint8_t* scanline = rgbe != nullptr ? rgbe + row * width * 4 : nullptr;
+    for (std::size_t channel = 0; channel < 4; ++channel) {
       for (std::size_t filled = 0; filled < width;) {
         if (position >= data.size()) return truncated(row);
         std::size_t count = data[position++];
@@ -167,12 +154,31 @@ Result<std::size_t> measurePixelStream(std::span<const std::uint8_t> data, const
         }
         const std::size_t payload = isRun ? 1 : count;
         if (data.size() - position < payload) return truncated(row);
+        if (scanline != nullptr) {
+          for (std::size_t index = 0; index < count; ++index) {
+            scanline[(filled + index) * 4 + channel] = data[position + (isRun ? 0 : index)];
+          }
+        }
         position += payload;
         filled += count;
       }
     }
   }
   return position;
+}
+
+// Radiance's RGBE to linear floats: mantissa bytes m with exponent byte e give m * 2^(e - 136); e = 0 is
+// black. Alpha is 1.
+void rgbeToFloats(std::span<const std::uint8_t> rgbe, std::vector<float>& rgba) {
+  for (std::size_t pixel = 0; pixel * 4 < rgbe.size(); ++pixel) {
+    const std::uint8_t* in = rgbe.data() + pixel * 4;
+    float* out = rgba.data() + pixel * 4;
+    const float scale = in[3] == 0 ? 0.0f : std::ldexp(1.0f, int{in[3]} - 136);
+    out[0] = float(in[0]) * scale;
+    out[1] = float(in[1]) * scale;
+    out[2] = float(in[2]) * scale;
+    out[3] = 1.0f;
+  }
 }
 
 void reorient(HdrImage& image, bool flipVertically, bool flipHorizontally) {
@@ -194,7 +200,7 @@ void reorient(HdrImage& image, bool flipVertically, bool flipHorizontally) {
   }
 }
 
-// RGBE with round-to-nearest mantissas. stb_image decodes a byte m with exponent e as m * 2^(e - 136).
+// RGBE with round-to-nearest mantissas (rgbeToFloats decodes a byte m with exponent e as m * 2^(e - 136)).
 std::array<std::uint8_t, 4> toRgbe(float red, float green, float blue) {
   const auto sanitize = [](float value) {
     // NaN and negatives have no RGBE encoding; clamp to the largest finite RGBE value (255/256 * 2^127).
@@ -257,33 +263,20 @@ Result<HdrImage> loadHdr(const std::filesystem::path& path) {
   auto layout = parseHeader(*bytes, name);
   if (!layout) return layout.error();
   const std::span<const std::uint8_t> pixels = std::span<const std::uint8_t>(*bytes).subspan(layout->pixelOffset);
-  auto streamBytes = measurePixelStream(pixels, *layout, name);
+  auto streamBytes = walkPixelStream(pixels, *layout, name);
   if (!streamBytes) return streamBytes.error();
 
-  // stb sees only what it handles well: its own canonical header and the validated stream.
-  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y " + std::to_string(layout->height) +
-                             " +X " + std::to_string(layout->width) + "\n";
-  if (header.size() + *streamBytes > static_cast<std::size_t>(INT_MAX)) {
-    return makeError("{}: .hdr pixel data is too large to decode ({} bytes)", name, *streamBytes);
-  }
+  // The stream is complete and well formed: only now is the image allocated, then decoded by the same walk.
   HdrImage image;
   try {
-    std::vector<std::uint8_t> canonical(header.begin(), header.end());
-    canonical.insert(canonical.end(), pixels.begin(), pixels.begin() + static_cast<std::ptrdiff_t>(*streamBytes));
-    int width = 0, height = 0, channels = 0;
-    stbi_set_flip_vertically_on_load_thread(0);  // row 0 must stay the top, whatever another module set
-    float* decoded = stbi_loadf_from_memory(canonical.data(), static_cast<int>(canonical.size()), &width, &height,
-                                            &channels, 4);
-    if (decoded == nullptr) return makeError("{}: cannot decode .hdr: {}", name, stbi_failure_reason());
-    const std::size_t floats = std::size_t{layout->width} * layout->height * 4;
-    if (static_cast<std::uint32_t>(width) != layout->width || static_cast<std::uint32_t>(height) != layout->height) {
-      stbi_image_free(decoded);
-      return makeError("{}: .hdr decoder disagrees about the size", name);
-    }
+    const std::size_t pixelCount = std::size_t{layout->width} * layout->height;
+    std::vector<std::uint8_t> rgbe(pixelCount * 4);
+    auto decoded = walkPixelStream(pixels, *layout, name, rgbe.data());
+    if (!decoded) return decoded.error();
     image.width = layout->width;
     image.height = layout->height;
-    image.rgba.assign(decoded, decoded + floats);
-    stbi_image_free(decoded);
+    image.rgba.resize(pixelCount * 4);
+    rgbeToFloats(rgbe, image.rgba);
   } catch (const std::bad_alloc&) {
     return makeError("{}: out of memory decoding a {}x{} .hdr", name, layout->width, layout->height);
   }

@@ -1,4 +1,4 @@
-// Float RGBA images: Radiance .hdr equirectangular environments (through stb_image) and procedural ones.
+// Float RGBA images: Radiance .hdr environments (read and written by hdr_image.cpp itself) and procedural ones.
 // Never includes Vulkan.
 #pragma once
 

@@ -1,14 +1,17 @@
 // The IBL bake on lavapipe: white furnace (uniform radiance stays 1 through every filter), the BRDF LUT
 // against an independent CPU quadrature, the cube orientation against src/scene/equirect.h, and the
 // `salamander ibl` files. Settings are small so that each bake takes well under a second.
-#include <stb_image.h>
+#include <spng.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <glm/glm.hpp>
@@ -250,17 +253,31 @@ TEST_F(IblBakeTest, WriteEnvironmentWritesEveryFile) {
   EXPECT_EQ(face->width, 16u);
   EXPECT_NEAR(face->texel(3, 5).g, 1.0f, 0.02f);
 
-  int width = 0;
-  int height = 0;
-  int channels = 0;
-  const std::string png = (directory / "brdf_lut.png").string();
-  stbi_us* pixels = stbi_load_16(png.c_str(), &width, &height, &channels, 3);
-  ASSERT_NE(pixels, nullptr) << stbi_failure_reason();
+  // The LUT's PNG: 16-bit RGB, read back with libspng as host-endian 16-bit RGBA.
+  std::ifstream file(directory / "brdf_lut.png", std::ios::binary);
+  const std::vector<char> encoded((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  spng_ctx* decoder = spng_ctx_new(0);
+  ASSERT_NE(decoder, nullptr);
+  ASSERT_EQ(spng_set_png_buffer(decoder, encoded.data(), encoded.size()), 0);
+  spng_ihdr header{};
+  ASSERT_EQ(spng_get_ihdr(decoder, &header), 0);
+  std::size_t decodedBytes = 0;
+  ASSERT_EQ(spng_decoded_image_size(decoder, SPNG_FMT_RGBA16, &decodedBytes), 0);
+  std::vector<std::uint16_t> rgba(decodedBytes / 2);
+  ASSERT_EQ(spng_decode_image(decoder, rgba.data(), decodedBytes, SPNG_FMT_RGBA16, 0), 0);
+  spng_ctx_free(decoder);
+  const int width = static_cast<int>(header.width);
+  const int height = static_cast<int>(header.height);
   EXPECT_EQ(width, 32);
   EXPECT_EQ(height, 32);
-  EXPECT_EQ(channels, 3);
+  EXPECT_EQ(header.color_type, SPNG_COLOR_TYPE_TRUECOLOR);
+  EXPECT_EQ(header.bit_depth, 16);
+  std::vector<std::uint16_t> pixels(static_cast<std::size_t>(width) * height * 3);
+  for (std::size_t index = 0; index * 3 < pixels.size(); ++index) {
+    for (std::size_t channel = 0; channel < 3; ++channel) pixels[index * 3 + channel] = rgba[index * 4 + channel];
+  }
   // Row 0 is roughness ~0, the last column NdotV ~1: scale ~1, bias ~0.
-  const stbi_us* mirror = pixels + (31 * 3);
+  const std::uint16_t* mirror = pixels.data() + (31 * 3);
   EXPECT_NEAR(mirror[0], 65535, 0.02 * 65535);
   EXPECT_LT(mirror[1], 0.01 * 65535);
   EXPECT_EQ(mirror[2], 0);
@@ -274,7 +291,6 @@ TEST_F(IblBakeTest, WriteEnvironmentWritesEveryFile) {
       }
     }
   }
-  stbi_image_free(pixels);
 }
 
 TEST_F(IblBakeTest, RejectsInvalidInputAndClampsMips) {

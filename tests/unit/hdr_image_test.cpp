@@ -118,7 +118,8 @@ TEST(HdrLoad, TruncatedCopiesOfARealFileAreErrors) {
   const std::string bytes = readBytes(venice);
   ASSERT_GT(bytes.size(), 1000u);
   const fs::path directory = scratchDirectory();
-  // Halfway, one byte short, and just after the header: stb_image alone accepts all of these (or hangs).
+  // Halfway, one byte short, and just after the header: a decoder that reads zeros past the end (stb_image,
+  // which once decoded these pixels) would accept all of these, or hang.
   for (const std::size_t length : {bytes.size() / 2, bytes.size() - 1, std::size_t{120}}) {
     const fs::path path = writeBytes(directory / ("truncated_" + std::to_string(length) + ".hdr"), bytes.substr(0, length));
     expectErrorNamingFile(loadHdr(path), path, "truncated");
@@ -146,7 +147,7 @@ TEST(HdrLoad, BadInputsAreErrorsNamingTheFile) {
   expectErrorNamingFile(loadHdr(writeBytes(directory / "endless.hdr", "#?RADIANCE\n" + std::string(70000, 'a'))),
                         directory / "endless.hdr", "never ends");
   expectErrorNamingFile(loadHdr(directory / "missing.hdr"), directory / "missing.hdr", "no such file");
-  // A run-length scanline whose dump count is 0 would never finish decoding in stb_image.
+  // A run-length scanline whose dump count is 0 would never finish decoding in a naive walker (stb_image's).
   std::string zeroDump = header + "-Y 1 +X 8\n";
   zeroDump += std::string("\x02\x02\x00\x08", 4) + std::string(1, '\0');
   expectErrorNamingFile(loadHdr(writeBytes(directory / "zero_dump.hdr", zeroDump)), directory / "zero_dump.hdr",
