@@ -15,9 +15,9 @@ endif()
 # Executions of each target under ctest, from seed 1 (after the corpus itself). Chosen so that the three
 # together take about two minutes on the 2-core CI machine (measured there: see docs/PERF.md, "Fuzzing");
 # a slower machine takes longer but runs exactly the same inputs.
-set(SALAMANDER_FUZZ_RUNS_GLTF 12000 CACHE STRING "libFuzzer executions of fuzz_gltf under ctest")
-set(SALAMANDER_FUZZ_RUNS_IMAGE 30000 CACHE STRING "libFuzzer executions of fuzz_image under ctest")
-set(SALAMANDER_FUZZ_RUNS_HDR 90000 CACHE STRING "libFuzzer executions of fuzz_hdr under ctest")
+set(SALAMANDER_FUZZ_RUNS_GLTF 20000 CACHE STRING "libFuzzer executions of fuzz_gltf under ctest")
+set(SALAMANDER_FUZZ_RUNS_IMAGE 6500 CACHE STRING "libFuzzer executions of fuzz_image under ctest")
+set(SALAMANDER_FUZZ_RUNS_HDR 240000 CACHE STRING "libFuzzer executions of fuzz_hdr under ctest")
 
 foreach(target gltf image hdr)
   string(TOUPPER ${target} upper)
