@@ -17,13 +17,10 @@
 #include "scene/default_scene.h"
 #include "support/gpu_test_support.h"
 #include "support/render_helpers.h"
+#include "support/test_scratch.h"
 
 namespace salamander::test {
 namespace {
-
-// `text` contains `part`.
-#define EXPECT_CONTAINS(text, part) \
-  EXPECT_NE(std::string(text).find(part), std::string::npos) << "\"" << (text) << "\" lacks \"" << (part) << '"'
 
 enum class Stage { Upload, Bake, Session, Render, Resize, Done };
 

@@ -33,6 +33,7 @@
 #include "scene/gltf_loader.h"
 #include "scene/hdr_image.h"
 #include "support/test_images.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -41,21 +42,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Bytes = std::vector<std::uint8_t>;
 
-#define EXPECT_CONTAINS(text, part)                                                                 \
-  do {                                                                                              \
-    const std::string containsText_ = (text);                                                       \
-    EXPECT_NE(containsText_.find(part), std::string::npos) << '"' << containsText_ << "\" lacks \"" \
-                                                           << (part) << '"';                        \
-  } while (false)
-
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory =
-      fs::path(::testing::TempDir()) / "salamander_corpus" / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_corpus"); }
 
 void writeBytes(const fs::path& path, const Bytes& bytes) {
   std::ofstream stream(path, std::ios::binary | std::ios::trunc);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/gltf_loader.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -24,14 +25,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Bytes = std::vector<std::uint8_t>;
 
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory = fs::path(::testing::TempDir()) / "salamander_geometry_cache" /
-                             (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_geometry_cache"); }
 
 Bytes readBytes(const fs::path& path) {
   std::ifstream stream(path, std::ios::binary);

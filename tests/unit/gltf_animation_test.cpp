@@ -14,6 +14,7 @@
 
 #include "scene/gltf_loader.h"
 #include "scene/scene_animation.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -21,20 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-#define EXPECT_CONTAINS(text, part)                                                                 \
-  do {                                                                                              \
-    const std::string containsText_ = (text);                                                       \
-    EXPECT_NE(containsText_.find(part), std::string::npos) << '"' << containsText_ << "\" lacks \"" \
-                                                           << (part) << '"';                        \
-  } while (false)
-
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory = fs::path(::testing::TempDir()) / "salamander_gltf_animation" / info->name();
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_gltf_animation"); }
 
 // One triangle on node 0 plus whatever animation data a test adds; everything in anim.bin.
 struct AnimatedFile {

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/gltf_loader.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -21,21 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-// `text` contains `part` (gmock is not linked into unit_tests).
-#define EXPECT_CONTAINS(text, part)                                                        \
-  do {                                                                                     \
-    const std::string containsText_ = (text);                                              \
-    EXPECT_NE(containsText_.find(part), std::string::npos) << "\"" << containsText_        \
-                                                           << "\" lacks \"" << (part) << '"'; \
-  } while (false)
-
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory = fs::path(::testing::TempDir()) / "salamander_gltf" / info->name();
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_gltf"); }
 
 void writeBytes(const fs::path& path, const void* data, std::size_t size) {
   std::ofstream stream(path, std::ios::binary | std::ios::trunc);

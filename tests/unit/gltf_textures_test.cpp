@@ -17,6 +17,7 @@
 #include "scene/gltf_loader.h"
 #include "support/test_images.h"
 #include "unit/peak_resident.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -25,20 +26,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using test::Bytes;
 
-#define EXPECT_CONTAINS(text, part)                                                                 \
-  do {                                                                                              \
-    const std::string containsText_ = (text);                                                       \
-    EXPECT_NE(containsText_.find(part), std::string::npos) << '"' << containsText_ << "\" lacks \"" \
-                                                           << (part) << '"';                        \
-  } while (false)
-
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory = fs::path(::testing::TempDir()) / "salamander_textures" / info->name();
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_textures"); }
 
 void writeBytes(const fs::path& path, const Bytes& bytes) {
   std::ofstream stream(path, std::ios::binary | std::ios::trunc);

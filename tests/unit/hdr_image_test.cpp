@@ -11,6 +11,7 @@
 #include "core/files.h"
 #include "scene/equirect.h"
 #include "support/test_paths.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -18,13 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A fresh directory per test for generated files.
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory = fs::path(::testing::TempDir()) / "salamander_hdr" / info->name();
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_hdr"); }
 
 fs::path writeBytes(const fs::path& path, const std::string& bytes) {
   std::ofstream stream(path, std::ios::binary | std::ios::trunc);

@@ -16,19 +16,13 @@
 #include "scene/image_format.h"
 #include "support/test_images.h"
 #include "unit/peak_resident.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
 
 using test::Bytes;
 using Rgba = std::array<int, 4>;
-
-#define EXPECT_CONTAINS(text, part)                                                                 \
-  do {                                                                                              \
-    const std::string containsText_ = (text);                                                       \
-    EXPECT_NE(containsText_.find(part), std::string::npos) << '"' << containsText_ << "\" lacks \"" \
-                                                           << (part) << '"';                        \
-  } while (false)
 
 Bytes bytesOf(std::string_view text) { return Bytes(text.begin(), text.end()); }
 

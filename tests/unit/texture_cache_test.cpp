@@ -22,6 +22,7 @@
 #include "scene/gltf_loader.h"
 #include "scene/mesh_processing.h"
 #include "scene/mip_chain.h"
+#include "support/test_scratch.h"
 
 namespace salamander::scene {
 namespace {
@@ -30,14 +31,7 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using Bytes = std::vector<std::uint8_t>;
 
-fs::path scratchDirectory() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path directory = fs::path(::testing::TempDir()) / "salamander_texture_cache" /
-                             (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+fs::path scratchDirectory() { return test::scratchDirectory("salamander_texture_cache"); }
 
 Bytes readBytes(const fs::path& path) {
   std::ifstream stream(path, std::ios::binary);
