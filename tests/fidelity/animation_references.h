@@ -69,16 +69,7 @@ inline Result<ReferenceView> readAnimationReference(const std::filesystem::path&
     ReferenceView view;
     view.image = folder / (reference.stem + ".png");
     view.model = sharedDirectory / "assets" / reference.asset;
-    const nlohmann::json& camera = json.at("camera");
-    view.camera.eye = jsonVector(camera.at("eye"));
-    view.camera.target = jsonVector(camera.at("target"));
-    view.camera.up = jsonVector(camera.at("up"));
-    view.camera.yfov = glm::radians(camera.at("yfovDeg").get<float>());
-    view.camera.znear = camera.at("znear").get<float>();
-    view.camera.zfar = camera.at("zfar").get<float>();
-    const nlohmann::json& parameters = json.at("renderingParameters");
-    view.environmentRotationDegrees = parameters.at("environmentRotation").get<float>();
-    view.exposure = parameters.at("exposure").get<float>();
+    readViewerCamera(json, view);
     view.background = false;
     return view;
   } catch (const nlohmann::json::exception& error) {

@@ -56,6 +56,21 @@ inline glm::vec3 jsonVector(const nlohmann::json& value) {
   return {value.at(0).get<float>(), value.at(1).get<float>(), value.at(2).get<float>()};
 }
 
+// The camera, environment rotation and exposure render.sh recorded in a reference's .json (its "camera" and
+// "renderingParameters"), into `view`. Throws nlohmann::json::exception when a field is missing.
+inline void readViewerCamera(const nlohmann::json& json, ReferenceView& view) {
+  const nlohmann::json& camera = json.at("camera");
+  view.camera.eye = jsonVector(camera.at("eye"));
+  view.camera.target = jsonVector(camera.at("target"));
+  view.camera.up = jsonVector(camera.at("up"));
+  view.camera.yfov = glm::radians(camera.at("yfovDeg").get<float>());
+  view.camera.znear = camera.at("znear").get<float>();
+  view.camera.zfar = camera.at("zfar").get<float>();
+  const nlohmann::json& parameters = json.at("renderingParameters");
+  view.environmentRotationDegrees = parameters.at("environmentRotation").get<float>();
+  view.exposure = parameters.at("exposure").get<float>();
+}
+
 // One reference's .json (beside its .png): the camera and conditions; `modelPath` turns the file's model
 // argument (as render.sh was given it) into an absolute path.
 template <typename ModelPath>
@@ -69,16 +84,8 @@ Result<ReferenceView> readReferenceJson(const std::filesystem::path& folder, con
     ReferenceView view;
     view.image = folder / (stem + ".png");
     view.model = modelPath(std::filesystem::path(json.at("args").at("model").get<std::string>()));
-    const nlohmann::json& camera = json.at("camera");
-    view.camera.eye = jsonVector(camera.at("eye"));
-    view.camera.target = jsonVector(camera.at("target"));
-    view.camera.up = jsonVector(camera.at("up"));
-    view.camera.yfov = glm::radians(camera.at("yfovDeg").get<float>());
-    view.camera.znear = camera.at("znear").get<float>();
-    view.camera.zfar = camera.at("zfar").get<float>();
+    readViewerCamera(json, view);
     const nlohmann::json& parameters = json.at("renderingParameters");
-    view.environmentRotationDegrees = parameters.at("environmentRotation").get<float>();
-    view.exposure = parameters.at("exposure").get<float>();
     const nlohmann::json& background = parameters.at("renderEnvironmentMap");  // true/false or 1/0
     view.background = background.is_boolean() ? background.get<bool>() : background.get<double>() != 0.0;
     return view;
