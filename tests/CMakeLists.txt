@@ -16,11 +16,16 @@ target_link_libraries(unit_tests PRIVATE salamander_scene salamander_gpu salaman
   GTest::gtest_main PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::WEBP ZLIB::ZLIB)
 target_compile_definitions(unit_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
   SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# Each build folder's tests write their scratch files under its own test-tmp/ (gtest's TempDir() reads
+# TEST_TMPDIR), so two checkouts testing at once on one machine never share a file in /tmp.
+set(SALAMANDER_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp/)
+file(MAKE_DIRECTORY ${SALAMANDER_TEST_TMPDIR})
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit
+  ENVIRONMENT "TEST_TMPDIR=${SALAMANDER_TEST_TMPDIR}")
 
 # lavapipe, always: tests must not depend on whatever other ICD a machine has.
 file(GLOB LAVAPIPE_ICD /usr/share/vulkan/icd.d/lvp_icd.*.json)
-set(GPU_TEST_ENVIRONMENT "VK_DRIVER_FILES=${LAVAPIPE_ICD}" "LP_NUM_THREADS=2")
+set(GPU_TEST_ENVIRONMENT "VK_DRIVER_FILES=${LAVAPIPE_ICD}" "LP_NUM_THREADS=2" "TEST_TMPDIR=${SALAMANDER_TEST_TMPDIR}")
 
 file(GLOB GPU_TEST_SOURCES CONFIGURE_DEPENDS gpu/*.cpp)
 if(GPU_TEST_SOURCES)
@@ -31,6 +36,8 @@ if(GPU_TEST_SOURCES)
   target_compile_definitions(gpu_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
     SALAMANDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  # Note: gtest_discover_tests applies only the first item of this list (VK_DRIVER_FILES) to the discovered
+  # tests; the profile, window and capture tests below get all of it.
   gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
   # The device profiles of src/gpu/device_features.h on this driver: Vulkan 1.2 + extensions, and that
   # without buffer device address (what RenderDoc presents on lavapipe). Pixel tests against the stored
