@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/test_scratch.h"
+
 namespace salamander::test {
 
 using Bytes = std::vector<std::uint8_t>;
@@ -54,15 +56,6 @@ inline Bytes makeGlb(const nlohmann::json& document, Bytes bin) {
   return out;
 }
 
-// A fresh folder for the current test's files.
-inline std::filesystem::path testScratchDirectory(const char* group) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path directory = std::filesystem::path(::testing::TempDir()) / group /
-                                          (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(directory);
-  std::filesystem::create_directories(directory);
-  return directory;
-}
 
 // `text` contains `part` (gmock is not linked into unit_tests).
 #define SALAMANDER_EXPECT_CONTAINS(text, part)                                                        \

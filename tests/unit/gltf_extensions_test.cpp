@@ -64,7 +64,7 @@ std::string expectError(const fs::path& path) {
 }
 
 TEST(GltfExtensions, UnimplementedUsedExtensionsAreOneWarning) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   Triangle file;
   file.document["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_lights_punctual", "KHR_xmp",
                                      "KHR_materials_clearcoat"};
@@ -77,7 +77,7 @@ TEST(GltfExtensions, UnimplementedUsedExtensionsAreOneWarning) {
 }
 
 TEST(GltfExtensions, UnimplementedRequiredExtensionsAreAnError) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   Triangle file;
   file.document["extensionsUsed"] = {"KHR_materials_sheen", "KHR_texture_transform", "KHR_materials_volume"};
   file.document["extensionsRequired"] = {"KHR_materials_sheen", "KHR_texture_transform", "KHR_materials_volume"};
@@ -89,7 +89,7 @@ TEST(GltfExtensions, UnimplementedRequiredExtensionsAreAnError) {
 
 // Every extension of the list may be used and required without a word.
 TEST(GltfExtensions, EveryImplementedExtensionLoadsSilently) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   Triangle file;
   file.document["extensionsUsed"] = Json::array();
   for (const GltfExtension& extension : kGltfExtensions) {
@@ -131,7 +131,7 @@ Triangle basisuTriangle(bool fallbacks, bool required) {
 }
 
 TEST(GltfExtensions, BasisuTexturesSampleTheirFallbackWithOneWarning) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   writePng(directory / "first.png", 100);
   writePng(directory / "second.png", 200);
   for (const bool required : {false, true}) {
@@ -154,7 +154,7 @@ TEST(GltfExtensions, BasisuTexturesSampleTheirFallbackWithOneWarning) {
 }
 
 TEST(GltfExtensions, RequiredBasisuWithoutFallbackIsAnError) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   const std::string message = expectError(basisuTriangle(false, true).write(directory));
   SALAMANDER_EXPECT_CONTAINS(message, "tri.gltf");
   SALAMANDER_EXPECT_CONTAINS(message, "requires the extension KHR_texture_basisu");
@@ -164,7 +164,7 @@ TEST(GltfExtensions, RequiredBasisuWithoutFallbackIsAnError) {
 // Only used, without a fallback: a file a viewer without the extension cannot show right either. The
 // texture samples the checker, with a warning naming the extension: never a silent magenta.
 TEST(GltfExtensions, UsedBasisuWithoutFallbackIsACheckerWithAWarning) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   writePng(directory / "first.png", 100);
   writePng(directory / "second.png", 200);
   const CpuScene scene = expectLoads(basisuTriangle(false, false).write(directory));
@@ -223,7 +223,7 @@ float expected(const QuantizedAttribute& attribute, std::size_t index) {
 }
 
 TEST(GltfExtensions, EveryMeshQuantizationTypeReadsAsDefined) {
-  const fs::path directory = test::testScratchDirectory("salamander_extensions");
+  const fs::path directory = test::scratchDirectory("salamander_extensions");
   const std::vector<double> signedPositions = {-100, 0, 7, 100, -128, 3, 0, 127, -1};
   const std::vector<double> unsignedPositions = {0, 0, 7, 100, 255, 3, 0, 127, 1};
   const std::vector<double> signedShorts = {-1000, 0, 7, 30000, -32768, 3, 0, 32767, -1};

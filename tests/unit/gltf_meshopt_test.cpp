@@ -258,7 +258,7 @@ void expectSameGeometry(const CpuScene& actual, const CpuScene& expected) {
 }
 
 TEST(GltfMeshopt, EveryModeAndFilterLoadsAsTheUncompressedFile) {
-  const fs::path directory = test::testScratchDirectory("salamander_meshopt");
+  const fs::path directory = test::scratchDirectory("salamander_meshopt");
   Bytes bin;
   const Json document = model().document(true, bin);
   const CpuScene compressed = expectLoads(writeGlb(directory / "compressed.glb", document, bin));
@@ -302,7 +302,7 @@ TEST(GltfMeshopt, EveryModeAndFilterLoadsAsTheUncompressedFile) {
 // alone refuses), flagged as the extension says or only implied (no uri, only compressed views use it),
 // or with a uri to a file that does not exist: it is never read.
 TEST(GltfMeshopt, TheFallbackBufferIsNeverLoaded) {
-  const fs::path directory = test::testScratchDirectory("salamander_meshopt");
+  const fs::path directory = test::scratchDirectory("salamander_meshopt");
   Bytes bin;
   Json document = model().document(true, bin);
   test::writeFile(directory / "streams.bin", bin);
@@ -327,7 +327,7 @@ TEST(GltfMeshopt, TheFallbackBufferIsNeverLoaded) {
 // A malformed extension object or fallback buffer: an error naming the file and what is wrong, found
 // before anything is decoded or allocated.
 TEST(GltfMeshopt, MalformedExtensionObjectsAreErrors) {
-  const fs::path directory = test::testScratchDirectory("salamander_meshopt");
+  const fs::path directory = test::scratchDirectory("salamander_meshopt");
   Bytes bin;
   const Json valid = model().document(true, bin);
   const std::uint64_t huge = std::uint64_t{1} << 26;
@@ -400,7 +400,7 @@ TEST(GltfMeshopt, MalformedExtensionObjectsAreErrors) {
 // Views may share compressed bytes, so a small file could make many views decode the same stream: all of
 // them together may hold at most 64 times the loaded buffers.
 TEST(GltfMeshopt, ManyViewsOfTheSameBytesAreRefused) {
-  const fs::path directory = test::testScratchDirectory("salamander_meshopt");
+  const fs::path directory = test::scratchDirectory("salamander_meshopt");
   Bytes bin;
   Json document = model().document(true, bin);
   const Json positions = document["bufferViews"][0];
@@ -421,7 +421,7 @@ TEST(GltfMeshopt, ManyViewsOfTheSameBytesAreRefused) {
 // Corrupted streams: a wrong header byte, a stream cut short or with bytes after its end are meshopt
 // errors naming the file, the bufferView and the code; flipping any byte decodes or fails cleanly.
 TEST(GltfMeshopt, CorruptStreamsAreErrorsNeverCrashes) {
-  const fs::path directory = test::testScratchDirectory("salamander_meshopt");
+  const fs::path directory = test::scratchDirectory("salamander_meshopt");
   Bytes bin;
   const Json valid = model().document(true, bin);
   const fs::path path = directory / "corrupt.glb";
@@ -471,7 +471,7 @@ TEST(GltfMeshopt, CorruptStreamsAreErrorsNeverCrashes) {
 
 // The octahedral filter divides by each element's third component: a zero there is refused.
 TEST(GltfMeshopt, OctahedralZeroIsAnError) {
-  const fs::path directory = test::testScratchDirectory("salamander_meshopt");
+  const fs::path directory = test::scratchDirectory("salamander_meshopt");
   MeshoptModel broken = model();
   Bytes encoded(std::size_t{kVertices} * 4, 0);
   for (std::uint32_t vertex = 0; vertex < kVertices; ++vertex) {
