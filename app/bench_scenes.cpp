@@ -7,6 +7,7 @@
 
 #include "core/log.h"
 #include "renderer/camera.h"
+#include "scene/deformation.h"
 #include "scene/gltf_loader.h"
 
 namespace salamander::app {
@@ -52,11 +53,12 @@ scene::CpuScene instanceGrid(scene::CpuScene model, std::uint32_t gridSize) {
       for (const scene::MeshInstance& original : originals) {
         scene::MeshInstance copy = original;
         copy.world = shift * original.world;
+        copy.placement = shift * original.placement;
         grid.instances.push_back(copy);
       }
-      grid.bounds.extend(single.transformed(shift));
     }
   }
+  scene::finishScenePose(grid);  // the copies' boxes (deformed ones from their joints) and the grid's bounds
   grid.name = grid.name + " x " + std::to_string(gridSize) + "^2";
   grid.lights.clear();
   // A camera on +Z framing the whole wall (the model's front faces +Z, as glTF's convention has it).
@@ -84,8 +86,12 @@ Result<std::unique_ptr<LoadedScene>> loadBenchScene(gpu::GpuContext& context, co
   const auto processStart = std::chrono::steady_clock::now();
   loaded->cpu = instanceGrid(std::move(model).value(), (*spec)->gridSize);
   loaded->times.sceneProcessMs = loaded->cpu.timings.processMs + millisecondsSince(processStart);
+  // The model's animations play in every copy (one evaluation: the copies share the model's nodes).
+  SALAMANDER_TRY(prepareAnimation(*loaded, options));
 
-  auto gpu = upload::GpuScene::upload(context, loaded->cpu);
+  auto gpu = upload::GpuScene::upload(context, loaded->cpu,
+                                      {.movingInstances = loaded->animator.movingInstances(),
+                                       .deformation = &loaded->animator.deformationFrame()});
   if (!gpu) return gpu.error();
   loaded->gpu = std::move(gpu).value();
   loaded->times.uploadMs = loaded->gpu.timings.uploadMs;

@@ -40,6 +40,7 @@ void LoadedScene::setAnimationTime(double seconds) {
   if (!animator.moves()) return;
   animator.apply(cpu, seconds);
   gpu.updateTransforms(cpu);
+  if (!animator.deformationLayout().empty()) gpu.updateDeformation(animator.deformationFrame());
 }
 
 Status prepareAnimation(LoadedScene& loaded, const Options& options) {
@@ -51,9 +52,10 @@ Status prepareAnimation(LoadedScene& loaded, const Options& options) {
   loaded.animationTime = options.animationTime;
   loaded.animator.apply(loaded.cpu, options.animationTime);
   if (!loaded.cpu.animations.empty()) {
-    log::info("animation: {} of {} animations playing, {} animated nodes, {} moving instances, pose at {} s",
+    log::info("animation: {} of {} animations playing, {} animated nodes, {} moving instances, {} skins, pose at {} s",
               loaded.animator.activeAnimations().size(), loaded.cpu.animations.size(),
-              loaded.animator.animatedNodeCount(), loaded.animator.movingInstances().size(), options.animationTime);
+              loaded.animator.animatedNodeCount(), loaded.animator.movingInstances().size(), loaded.cpu.skins.size(),
+              options.animationTime);
   }
   return success();
 }
@@ -74,7 +76,8 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
 
   auto gpu = upload::GpuScene::upload(context, loaded->cpu,
                                       {.sampleViewerFiltering = options.sampleViewer,
-                                       .movingInstances = loaded->animator.movingInstances()});
+                                       .movingInstances = loaded->animator.movingInstances(),
+                                       .deformation = &loaded->animator.deformationFrame()});
   if (!gpu) return gpu.error();
   loaded->gpu = std::move(gpu).value();
   loaded->times.uploadMs = loaded->gpu.timings.uploadMs;

@@ -125,6 +125,9 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat, options.framesInFlight);
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
+  auto skinning = passes::SkinningPass::create(context_, scene_, options.framesInFlight);
+  if (!skinning) return skinning.error();
+  skinningPass_ = std::move(skinning).value();
   auto bloom = passes::BloomPass::create(context_);
   if (!bloom) return bloom.error();
   bloomPass_ = std::move(bloom).value();
@@ -309,6 +312,14 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   targets_.importInto(graph, frameTargets_, keepShadowMap);
   frameTargets_.output = output;
 
+  // Skinning and morph targets first: every pass below that reads vertices declares reading its output.
+  passFrame_.vertices = {};
+  passFrame_.previousPositions = {};
+  if (skinningPass_) {
+    const passes::SkinningPass::Handles posed = skinningPass_->addTo(graph, slot);
+    passFrame_.vertices = posed.vertices;
+    passFrame_.previousPositions = posed.previousPositions;
+  }
   shadowPass_.addTo(graph, frameTargets_, passFrame_, shadows);
   gbufferPath_ = settings.gbuffer == GBufferPath::Visibility && visibilityPass_ ? GBufferPath::Visibility : GBufferPath::Raster;
   if (gbufferPath_ == GBufferPath::Visibility) {
@@ -336,6 +347,7 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {
   targets_.rememberStates(graph, frameTargets_);
   bloomPass_.finishFrame(graph);
+  if (skinningPass_) skinningPass_->finishFrame(graph);
   if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
 }
 

@@ -23,6 +23,7 @@
 #include "passes/lighting/lighting_pass.h"
 #include "passes/shadow/shadow_cache.h"
 #include "passes/shadow/shadow_pass.h"
+#include "passes/skinning/skinning_pass.h"
 #include "passes/skybox/skybox_pass.h"
 #include "passes/bloom/bloom_pass.h"
 #include "passes/tonemap/tonemap_pass.h"
@@ -68,6 +69,12 @@ class Renderer {
   [[nodiscard]] bool visibilityAvailable() const { return visibilityPass_.has_value(); }
   // The G-buffer path the last buildFrame() used.
   [[nodiscard]] GBufferPath gbufferPath() const { return gbufferPath_; }
+  // Whether a skinning pass runs each frame (the scene has skinned or morphed instances).
+  [[nodiscard]] bool deforms() const { return skinningPass_.has_value(); }
+  // The next frame's previous vertex positions are its own (no motion from the frame before: a cut).
+  void resetMotionHistory() {
+    if (skinningPass_) skinningPass_->resetHistory();
+  }
   // The shadow cascades the last buildFrame() rendered (bit i: cascade i); the others were kept.
   [[nodiscard]] std::uint32_t cascadesRendered() const { return passFrame_.cascadesToRender; }
 
@@ -104,6 +111,7 @@ class Renderer {
   passes::SkyboxPass skyboxPass_;
   passes::ForwardBlendPass forwardPass_;
   passes::BloomPass bloomPass_;
+  std::optional<passes::SkinningPass> skinningPass_;  // only for a scene with skinned or morphed instances
   passes::TonemapPass tonemapPass_;
   std::optional<passes::VisibilityPass> visibilityPass_;
   GBufferPath gbufferPath_ = GBufferPath::Raster;

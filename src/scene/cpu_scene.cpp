@@ -113,6 +113,37 @@ bool validateScene(const CpuScene& scene, std::string* problem) {
       if (!indexValid(primitive.material, scene.materials.size())) {
         return fail(problem, fmt::format("{}: material {} out of range", where, primitive.material));
       }
+      if (std::uint64_t{primitive.influenceOffset} + std::uint64_t{primitive.vertexCount} * primitive.influenceSets >
+          scene.skinInfluences.size()) {
+        return fail(problem, fmt::format("{}: skin influences exceed the {} stored", where, scene.skinInfluences.size()));
+      }
+      if (std::uint64_t{primitive.morphOffset} + std::uint64_t{primitive.vertexCount} * primitive.morphTargetCount >
+              scene.morphDeltas.size() ||
+          primitive.morphDeltaBounds.size() != primitive.morphTargetCount ||
+          primitive.morphTargetCount != mesh.morphTargetCount) {
+        return fail(problem, fmt::format("{}: {} morph targets do not match the mesh's {} or the {} deltas stored",
+                                         where, primitive.morphTargetCount, mesh.morphTargetCount,
+                                         scene.morphDeltas.size()));
+      }
+    }
+    if (mesh.weights.size() != mesh.morphTargetCount) {
+      return fail(problem, fmt::format("mesh {} '{}': {} default weights for {} morph targets", meshIndex, mesh.name,
+                                       mesh.weights.size(), mesh.morphTargetCount));
+    }
+  }
+  for (std::size_t index = 0; index < scene.skins.size(); ++index) {
+    const Skin& skin = scene.skins[index];
+    if (skin.joints.empty() || skin.inverseBindMatrices.size() != skin.joints.size()) {
+      return fail(problem, fmt::format("skin {}: {} joints with {} inverse bind matrices", index, skin.joints.size(),
+                                       skin.inverseBindMatrices.size()));
+    }
+    for (const std::uint32_t joint : skin.joints) {
+      if (joint >= scene.nodes.size()) return fail(problem, fmt::format("skin {}: joint node {} out of range", index, joint));
+    }
+  }
+  for (const SkinInfluence& influence : scene.skinInfluences) {
+    if (!finite(glm::vec3(influence.weights)) || !std::isfinite(influence.weights.w)) {
+      return fail(problem, "a skin weight is not finite");
     }
   }
   for (std::size_t index = 0; index < scene.materials.size(); ++index) {
@@ -193,6 +224,23 @@ bool validateScene(const CpuScene& scene, std::string* problem) {
       return fail(problem, fmt::format("instance {}: node {} out of range", index, instance.node));
     }
     if (!finite(instance.world)) return fail(problem, fmt::format("instance {}: non-finite transform", index));
+    if (!indexValid(instance.skin, scene.skins.size())) {
+      return fail(problem, fmt::format("instance {}: skin {} out of range", index, instance.skin));
+    }
+    const Mesh& mesh = scene.meshes[static_cast<std::size_t>(instance.mesh)];
+    if (!instance.morphWeights.empty() && instance.morphWeights.size() != mesh.morphTargetCount) {
+      return fail(problem, fmt::format("instance {}: {} morph weights for {} targets", index,
+                                       instance.morphWeights.size(), mesh.morphTargetCount));
+    }
+    if (instance.skinned()) {
+      const std::size_t jointCount = scene.skins[static_cast<std::size_t>(instance.skin)].joints.size();
+      for (const Primitive& primitive : mesh.primitives) {
+        if (primitive.jointBounds.size() > jointCount) {
+          return fail(problem, fmt::format("instance {}: its mesh names joint {} of a skin with {} joints", index,
+                                           primitive.jointBounds.size() - 1, jointCount));
+        }
+      }
+    }
   }
   for (std::size_t index = 0; index < scene.lights.size(); ++index) {
     const Light& light = scene.lights[index];

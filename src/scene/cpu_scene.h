@@ -156,11 +156,50 @@ struct Primitive {
   std::uint32_t vertexCount = 0;
   int material = -1;  // -1: the default material (glTF spec: white, metallic 1, roughness 1)
   Bounds bounds;      // object space
+  // Skin influences (JOINTS_n/WEIGHTS_n, issue 14): `influenceSets` groups of four per vertex, vertex v's
+  // set s at CpuScene::skinInfluences[influenceOffset + v * influenceSets + s]; 0 sets: not skinnable.
+  std::uint32_t influenceOffset = 0;
+  std::uint32_t influenceSets = 0;
+  // Per joint index the influences name: the object-space box of the vertices that joint moves (weight > 0);
+  // invalid for joints no vertex uses. Skinned bounds are these boxes carried by the joint matrices
+  // (scene/deformation.h). Sized to the largest joint index + 1.
+  std::vector<Bounds> jointBounds;
+  // Morph targets: target t's displacement of vertex v at CpuScene::morphDeltas[morphOffset + t * vertexCount
+  // + v]; `morphDeltaBounds[t]` bounds that target's position displacements.
+  std::uint32_t morphOffset = 0;
+  std::uint32_t morphTargetCount = 0;
+  std::vector<Bounds> morphDeltaBounds;
+};
+
+// Four joint influences of one vertex (one JOINTS_n/WEIGHTS_n pair): joint indices into the skin's joints,
+// weights as the file gives them (normalized over all sets of the vertex at load when they do not sum to 1).
+struct SkinInfluence {
+  std::array<std::uint16_t, 4> joints{};
+  glm::vec4 weights{0.0f};
+};
+
+// One morph target's displacement of one vertex (POSITION, NORMAL, TANGENT; zero where the target lacks one).
+struct MorphDelta {
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f};
+  glm::vec3 tangent{0.0f};
 };
 
 struct Mesh {
   std::string name;
   std::vector<Primitive> primitives;
+  std::vector<float> weights;  // the default morph weights (mesh.weights; zeros when absent), one per target
+  std::uint32_t morphTargetCount = 0;  // the same for every primitive (glTF requires it)
+};
+
+// A glTF skin: jointMatrix[j] = world(joints[j]) * inverseBindMatrices[j]; a skinned vertex is
+// sum_s weight_s * jointMatrix[joint_s] * position, in world space (the mesh node's own transform is ignored,
+// as glTF says).
+struct Skin {
+  std::string name;
+  std::vector<std::uint32_t> joints;             // node indices
+  std::vector<glm::mat4> inverseBindMatrices;    // one per joint (identity when the file has none)
+  int skeleton = -1;                             // the file's skeleton root (informational: glTF does not use it)
 };
 
 // A node of the hierarchy. `local` is always the node's current local matrix: transform.matrix() for a
@@ -185,9 +224,22 @@ struct MeshInstance {
   int node = -1;
   glm::mat4 world{1.0f};
   bool mirrored = false;  // determinant of world < 0: front faces wind the other way
-  // The node has a skin. Skinning is not implemented yet (issue 14): the mesh stays in its rest pose at the
-  // node's load-time world matrix, which animations leave alone.
-  bool skinned = false;
+  // world = placement * nodes[node].world * instanceTransform. placement: a world-space offset on top of the
+  // hierarchy (the bench's stress grid); instanceTransform: one EXT_mesh_gpu_instancing instance's TRS, in
+  // the node's space. Both identity for a plain node.
+  glm::mat4 placement{1.0f};
+  glm::mat4 instanceTransform{1.0f};
+  // The node's skin (index into CpuScene::skins), -1 for none. A skinned instance's vertices are placed by
+  // placement * jointMatrix (its node's world is ignored); `world` is then `placement`.
+  int skin = -1;
+  // Node morph weights (node.weights), overriding the mesh's default; empty: the mesh's.
+  std::vector<float> morphWeights;
+  // Skinned or morphed (its mesh has morph targets): its vertices are computed each frame on the GPU
+  // (passes/skinning) and `deformedBounds` (world space, over all its primitives, at the current pose;
+  // scene/deformation.h keeps it) bounds them.
+  bool deformed = false;
+  Bounds deformedBounds;
+  [[nodiscard]] bool skinned() const { return skin >= 0; }
 };
 
 enum class LightType : std::uint8_t { Directional, Point, Spot };
@@ -235,6 +287,9 @@ struct CpuScene {
   std::vector<Light> lights;
   std::vector<Camera> cameras;
   std::vector<Animation> animations;  // channels index `nodes`
+  std::vector<Skin> skins;
+  std::vector<SkinInfluence> skinInfluences;  // Primitive::influenceOffset indexes it
+  std::vector<MorphDelta> morphDeltas;        // Primitive::morphOffset indexes it
   Bounds bounds;  // world space, over all instances (of the current pose)
   LoadTimings timings;
   std::vector<std::string> warnings;

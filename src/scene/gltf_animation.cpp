@@ -136,15 +136,6 @@ Result<AnimationSampler> readSampler(const tinygltf::Model& model, const tinyglt
 }  // namespace
 
 Status loadAnimations(const tinygltf::Model& model, CpuScene& scene, Warnings& warnings) {
-  if (!model.skins.empty()) {
-    warnings.add(fmt::format("{} skins: skinning is not implemented yet; skinned meshes show their rest pose",
-                             model.skins.size()));
-  }
-  const bool morphed = std::any_of(model.meshes.begin(), model.meshes.end(), [](const tinygltf::Mesh& mesh) {
-    return std::any_of(mesh.primitives.begin(), mesh.primitives.end(),
-                       [](const tinygltf::Primitive& primitive) { return !primitive.targets.empty(); });
-  });
-  if (morphed) warnings.add("morph targets are not applied yet; morphed meshes show their base shape");
   const std::size_t nodeCount = model.nodes.size();
   for (std::size_t animationIndex = 0; animationIndex < model.animations.size(); ++animationIndex) {
     const tinygltf::Animation& source = model.animations[animationIndex];

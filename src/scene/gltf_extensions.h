@@ -40,6 +40,8 @@ inline constexpr std::array kGltfExtensions = {
     GltfExtension{"EXT_meshopt_compression", GltfExtensionSupport::Implemented,
                   "meshoptimizer-compressed bufferViews and their filters, decoded with libmeshoptimizer "
                   "(scene/gltf_meshopt.cpp)"},
+    GltfExtension{"EXT_mesh_gpu_instancing", GltfExtensionSupport::Implemented,
+                  "per-instance TRANSLATION/ROTATION/SCALE: one mesh instance each (scene/gltf_nodes.cpp)"},
     GltfExtension{"EXT_texture_webp", GltfExtensionSupport::Implemented,
                   "WebP textures, decoded with libwebp (scene/gltf_images.cpp)"},
     GltfExtension{"KHR_texture_basisu", GltfExtensionSupport::FallbackOnly,

@@ -5,11 +5,13 @@
 // POINTS, LINES, LINE_LOOP and LINE_STRIP are skipped with one warning each: the renderer only rasterises
 // triangles. A skipped primitive does not appear in Mesh::primitives, so primitive numbers in messages are the
 // file's.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <optional>
 
+#include "scene/gltf_deformation.h"
 #include "scene/gltf_internal.h"
 #include "scene/mesh_processing.h"
 
@@ -106,6 +108,12 @@ class PrimitiveLoader {
       }
     }
 
+    const StreamReader reader{model_, [this](const char* name, AttributeStream& out, bool& present) {
+                                return readStream(name, out, present);
+                              }};
+    auto deformation = readPrimitiveDeformation(primitive_, vertexCount, reader, what_, warnings_);
+    if (!deformation.ok()) return deformation.error();
+
     std::vector<Vertex> vertices = assembleVertices(streams);
     const bool normalMapped =
         material >= 0 && model_.materials[static_cast<std::size_t>(material)].normalTexture.index >= 0;
@@ -114,7 +122,9 @@ class PrimitiveLoader {
     bool hasTangent = streams.hasTangent;
     if (!streams.hasNormal) {
       // glTF: without normals the client computes flat normals and MUST ignore supplied tangents.
+      const std::vector<std::uint32_t> corners = indices;
       vertices = unweldTriangles(vertices, indices);
+      deformation->reorder(vertexCount, corners);
       computeFlatNormals(vertices, indices);
       for (Vertex& vertex : vertices) vertex.tangent = glm::vec4(0.0f);
       hasTangent = false;
@@ -134,6 +144,7 @@ class PrimitiveLoader {
     out.indexCount = static_cast<std::uint32_t>(indices.size());
     out.material = material;
     out.bounds = computeBounds(vertices);
+    appendDeformation(std::move(deformation).value(), vertices, scene, out);
     scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
     scene.indices.insert(scene.indices.end(), indices.begin(), indices.end());
     mesh.primitives.push_back(out);
@@ -289,6 +300,25 @@ Status loadMeshes(const tinygltf::Model& model, const JsonPrepass& prepass, CpuS
                              fmt::format("mesh {} '{}' primitive {}", meshIndex, source.name, primitiveIndex),
                              warnings);
       SALAMANDER_TRY(loader.load(scene, mesh));
+    }
+    // glTF: every primitive of a mesh has the same number of morph targets, which mesh.weights matches.
+    mesh.morphTargetCount = mesh.primitives.empty() ? 0 : mesh.primitives.front().morphTargetCount;
+    for (std::size_t index = 0; index < mesh.primitives.size(); ++index) {
+      if (mesh.primitives[index].morphTargetCount != mesh.morphTargetCount) {
+        return makeError("mesh {} '{}': primitive {} has {} morph targets, primitive 0 has {}", meshIndex, source.name,
+                         index, mesh.primitives[index].morphTargetCount, mesh.morphTargetCount);
+      }
+    }
+    mesh.weights.assign(mesh.morphTargetCount, 0.0f);
+    if (!source.weights.empty() && source.weights.size() != mesh.morphTargetCount) {
+      warnings.add(fmt::format("mesh {} '{}': {} default weights for {} morph targets; the missing ones are 0, "
+                               "the extra ones ignored",
+                               meshIndex, source.name, source.weights.size(), mesh.morphTargetCount));
+    }
+    for (std::size_t index = 0; index < std::min<std::size_t>(source.weights.size(), mesh.morphTargetCount); ++index) {
+      const float weight = static_cast<float>(source.weights[index]);
+      if (!std::isfinite(weight)) return makeError("mesh {} '{}': default weight {} is not finite", meshIndex, source.name, index);
+      mesh.weights[index] = weight;
     }
     scene.meshes.push_back(std::move(mesh));
   }

@@ -218,7 +218,7 @@ Status loadMaterials(const tinygltf::Model& model, CpuScene& scene, Warnings& wa
 Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, Warnings& warnings);
 
 // --- animations (gltf_animation.cpp): CpuScene::animations, after loadNodes (channels are checked against
-// the nodes). Also warns once that skins and morph targets are not applied yet (issue 14).
+// the nodes).
 Status loadAnimations(const tinygltf::Model& model, CpuScene& scene, Warnings& warnings);
 
 // --- images (gltf_images.cpp)

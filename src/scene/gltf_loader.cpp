@@ -13,7 +13,9 @@
 #include <thread>
 
 #include "core/log.h"
+#include "scene/deformation.h"
 #include "scene/geometry_cache.h"
+#include "scene/gltf_deformation.h"
 #include "scene/gltf_loader.h"
 #include "scene/mip_chain.h"
 
@@ -109,7 +111,15 @@ Status loadOrCacheMeshes(const tinygltf::Model& model, const gltf::JsonPrepass& 
                          gltf::Warnings& warnings, const std::optional<GeometryCache>& cache,
                          const std::filesystem::path& sceneFile, const std::filesystem::path& baseDirectory) {
   std::optional<GeometryCacheKey> key;
-  if (cache) {
+  // Skinned and morphed geometry (its influences, targets and their boxes) is not in the cache format: such
+  // files, small as they usually are, are always processed.
+  const bool deforms = std::any_of(model.meshes.begin(), model.meshes.end(), [](const tinygltf::Mesh& mesh) {
+    return std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [](const tinygltf::Primitive& primitive) {
+      return !primitive.targets.empty() || primitive.attributes.count("JOINTS_0") != 0 ||
+             primitive.attributes.count("WEIGHTS_0") != 0;
+    });
+  });
+  if (cache && !deforms) {
     if (auto buffers = externalBufferFiles(model, baseDirectory)) key = geometryCacheKeyForFiles(sceneFile, *buffers);
   }
   if (key) {
@@ -264,10 +274,12 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
       !status.ok()) {
     return withFile(status.error());
   }
+  if (auto status = loadSkins(model, scene); !status.ok()) return withFile(status.error());
   if (auto status = loadNodes(model, options.sceneIndex, scene, warnings); !status.ok()) {
     return withFile(status.error());
   }
   if (auto status = loadAnimations(model, scene, warnings); !status.ok()) return withFile(status.error());
+  finishScenePose(scene);  // deformed instances' rest-pose boxes and the scene bounds
   scene.timings.processMs = materialsMs + millisecondsSince(processStart);
   scene.timings.decodeMs = decoder.finish(scene.images, warnings);
   const TextureCacheStatistics& cacheStatistics = decoder.cacheStatistics();

@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "scene/gltf_deformation.h"
 #include "scene/gltf_internal.h"
 
 namespace salamander::scene::gltf {
@@ -158,6 +159,109 @@ Result<int> nodeLight(const tinygltf::Node& node, std::size_t lightCount, const 
   return light.GetNumberAsInt();
 }
 
+// EXT_mesh_gpu_instancing: at most this many instances a node (each becomes a MeshInstance with its draws).
+constexpr std::size_t kMaxGpuInstances = std::size_t{1} << 16;
+
+// The EXT_mesh_gpu_instancing transforms of a node (TRANSLATION, ROTATION, SCALE accessors of one count;
+// a missing one is the identity), or nothing when the node does not use the extension.
+Result<std::optional<std::vector<glm::mat4>>> gpuInstanceTransforms(const tinygltf::Model& model,
+                                                                    const tinygltf::Node& node,
+                                                                    const std::string& what) {
+  const auto found = node.extensions.find("EXT_mesh_gpu_instancing");
+  if (found == node.extensions.end()) return std::optional<std::vector<glm::mat4>>{};
+  const std::string where = what + " EXT_mesh_gpu_instancing";
+  if (!found->second.IsObject() || !found->second.Has("attributes") || !found->second.Get("attributes").IsObject()) {
+    return makeError("{}: has no attributes object", where);
+  }
+  const tinygltf::Value& attributes = found->second.Get("attributes");
+  std::optional<std::size_t> count;
+  std::array<AttributeStream, 3> streams;  // translation, rotation, scale
+  const std::array<const char*, 3> names = {"TRANSLATION", "ROTATION", "SCALE"};
+  for (std::size_t index = 0; index < names.size(); ++index) {
+    if (!attributes.Has(names[index])) continue;
+    const tinygltf::Value& accessor = attributes.Get(names[index]);
+    if (!accessor.IsInt()) return makeError("{}: {} is not an accessor index", where, names[index]);
+    auto stream = readFloatAccessor(model, accessor.GetNumberAsInt(), fmt::format("{} {}", where, names[index]));
+    if (!stream.ok()) return stream.error();
+    const int expected = index == 1 ? 4 : 3;
+    if (stream->components != expected) {
+      return makeError("{}: {} has {} components, not {}", where, names[index], stream->components, expected);
+    }
+    if (count && *count != stream->values.size()) {
+      return makeError("{}: {} has {} elements, the other attributes {}", where, names[index], stream->values.size(), *count);
+    }
+    count = stream->values.size();
+    streams[index] = std::move(stream).value();
+  }
+  if (!count) return makeError("{}: none of TRANSLATION, ROTATION, SCALE is given", where);
+  if (*count > kMaxGpuInstances) {
+    return makeError("{}: {} instances are more than the supported {}", where, *count, kMaxGpuInstances);
+  }
+  std::vector<glm::mat4> transforms(*count);
+  for (std::size_t instance = 0; instance < *count; ++instance) {
+    NodeTransform transform;
+    if (!streams[0].values.empty()) transform.translation = glm::vec3(streams[0].values[instance]);
+    if (!streams[1].values.empty()) {
+      const glm::vec4 value = streams[1].values[instance];
+      transform.rotation = glm::quat(value.w, value.x, value.y, value.z);
+      const float length = glm::length(transform.rotation);
+      if (length > 0.0f && std::isfinite(length)) transform.rotation /= length;
+    }
+    if (!streams[2].values.empty()) transform.scale = glm::vec3(streams[2].values[instance]);
+    transforms[instance] = transform.matrix();
+    if (!finite(transforms[instance])) return makeError("{}: instance {} is not finite", where, instance);
+  }
+  return std::optional<std::vector<glm::mat4>>{std::move(transforms)};
+}
+
+// The instances of a node with a mesh: one, or one per EXT_mesh_gpu_instancing instance; with the node's
+// skin (checked against the mesh's joints) and morph weights.
+Status addMeshInstances(const tinygltf::Model& model, int index, CpuScene& scene, Warnings& warnings) {
+  const tinygltf::Node& source = model.nodes[static_cast<std::size_t>(index)];
+  const Node& node = scene.nodes[static_cast<std::size_t>(index)];
+  const std::string what = nodeName(model, index);
+  const Mesh& mesh = scene.meshes[static_cast<std::size_t>(node.mesh)];
+  MeshInstance instance;
+  instance.mesh = node.mesh;
+  instance.node = index;
+  if (source.skin < -1 || source.skin >= static_cast<int>(scene.skins.size())) {
+    return makeError("{}: skin {} does not exist ({} skins)", what, source.skin, scene.skins.size());
+  }
+  if (source.skin >= 0) {
+    const bool influenced = std::any_of(mesh.primitives.begin(), mesh.primitives.end(),
+                                        [](const Primitive& primitive) { return primitive.influenceSets > 0; });
+    if (!influenced) {
+      warnings.add(fmt::format("{}: has skin {} but mesh {} '{}' has no JOINTS_0/WEIGHTS_0; drawn without the skin",
+                               what, source.skin, node.mesh, mesh.name));
+    } else {
+      SALAMANDER_TRY(checkSkinnedMesh(scene, source.skin, node.mesh, what));
+      instance.skin = source.skin;
+    }
+  }
+  if (!source.weights.empty()) {
+    if (source.weights.size() != mesh.morphTargetCount) {
+      warnings.add(fmt::format("{}: {} morph weights for the {} targets of mesh {}; the mesh's weights are used", what,
+                               source.weights.size(), mesh.morphTargetCount, node.mesh));
+    } else {
+      for (const double weight : source.weights) {
+        if (!std::isfinite(weight)) return makeError("{}: a morph weight is not finite", what);
+        instance.morphWeights.push_back(static_cast<float>(weight));
+      }
+    }
+  }
+  auto transforms = gpuInstanceTransforms(model, source, what);
+  if (!transforms.ok()) return transforms.error();
+  const std::vector<glm::mat4> identity = {glm::mat4(1.0f)};
+  for (const glm::mat4& transform : transforms->has_value() ? **transforms : identity) {
+    instance.instanceTransform = transform;
+    // A skinned mesh is placed by its joints alone (see MeshInstance::skin).
+    instance.world = instance.skinned() ? transform : node.world * transform;
+    instance.mirrored = glm::determinant(instance.world) < 0.0f;
+    scene.instances.push_back(instance);
+  }
+  return success();
+}
+
 }  // namespace
 
 Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, Warnings& warnings) {
@@ -280,15 +384,7 @@ Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, 
     stack.pop_back();
     Node& node = scene.nodes[static_cast<std::size_t>(index)];
     const glm::mat4& world = node.world;
-    if (node.mesh >= 0) {
-      MeshInstance instance;
-      instance.mesh = node.mesh;
-      instance.node = index;
-      instance.world = world;
-      instance.mirrored = glm::determinant(world) < 0.0f;
-      instance.skinned = model.nodes[static_cast<std::size_t>(index)].skin >= 0;
-      scene.instances.push_back(instance);
-    }
+    if (node.mesh >= 0) SALAMANDER_TRY(addMeshInstances(model, index, scene, warnings));
     const int sourceCamera = model.nodes[static_cast<std::size_t>(index)].camera;
     if (sourceCamera >= 0) {
       Camera camera = cameraDefinitions[static_cast<std::size_t>(sourceCamera)];
@@ -317,11 +413,6 @@ Status loadNodes(const tinygltf::Model& model, int sceneIndex, CpuScene& scene, 
     for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) stack.push_back(*child);
   }
 
-  for (const MeshInstance& instance : scene.instances) {
-    for (const Primitive& primitive : scene.meshes[static_cast<std::size_t>(instance.mesh)].primitives) {
-      scene.bounds.extend(primitive.bounds.transformed(instance.world));
-    }
-  }
   return success();
 }
 

@@ -4,18 +4,6 @@
 
 namespace salamander::scene {
 
-namespace {
-
-Bounds instanceBounds(const CpuScene& scene, const MeshInstance& instance) {
-  Bounds bounds;
-  for (const Primitive& primitive : scene.meshes[static_cast<std::size_t>(instance.mesh)].primitives) {
-    bounds.extend(primitive.bounds.transformed(instance.world));
-  }
-  return bounds;
-}
-
-}  // namespace
-
 SceneAnimator SceneAnimator::create(const CpuScene& scene, std::vector<std::uint32_t> active) {
   SceneAnimator animator;
   active.erase(std::remove_if(active.begin(), active.end(),
@@ -61,33 +49,43 @@ SceneAnimator SceneAnimator::create(const CpuScene& scene, std::vector<std::uint
     for (const int child : scene.nodes[index].children) stack.emplace_back(static_cast<std::uint32_t>(child), moves);
   }
 
+  // Deformed instances move whenever an animation plays (their joints or weights may be animated); the
+  // others when their node does.
+  animator.layout_ = layoutDeformation(scene);
+  const bool playing = !animator.active_.empty();
   for (std::uint32_t index = 0; index < scene.instances.size(); ++index) {
     const MeshInstance& instance = scene.instances[index];
-    const bool movesWithNode = instance.node >= 0 && moving[static_cast<std::size_t>(instance.node)] && !instance.skinned;
-    if (movesWithNode) {
+    const bool movesWithNode = instance.node >= 0 && moving[static_cast<std::size_t>(instance.node)] && !instance.skinned();
+    if (movesWithNode || (playing && isDeformed(scene, instance))) {
       animator.movingInstances_.push_back(index);
     } else {
-      animator.staticBounds_.extend(instanceBounds(scene, instance));
+      animator.staticBounds_.extend(instanceWorldBounds(scene, instance));
     }
   }
+  if (!animator.layout_.empty()) poseDeformation(scene, animator.layout_, animator.weights_, animator.frame_);
   return animator;
 }
 
 void SceneAnimator::apply(CpuScene& scene, double seconds) {
-  if (active_.empty()) return;
+  if (active_.empty()) return;  // nothing plays: the pose (deformations included) is the one create() saw
   evaluateAnimations(scene.animations, active_, seconds, locals_, weights_);
   for (const std::uint32_t index : animatedNodes_) scene.nodes[index].local = locals_[index].matrix();
   for (const std::uint32_t index : movingNodes_) {
     Node& node = scene.nodes[index];
     node.world = node.parent == -1 ? node.local : scene.nodes[static_cast<std::size_t>(node.parent)].world * node.local;
   }
-  Bounds bounds = staticBounds_;
   for (const std::uint32_t index : movingInstances_) {
     MeshInstance& instance = scene.instances[index];
-    instance.world = scene.nodes[static_cast<std::size_t>(instance.node)].world;
+    if (instance.skinned()) continue;
+    instance.world = instance.placement * scene.nodes[static_cast<std::size_t>(instance.node)].world * instance.instanceTransform;
     instance.mirrored = glm::determinant(instance.world) < 0.0f;
-    bounds.extend(instanceBounds(scene, instance));
   }
+  if (!layout_.empty()) {
+    poseDeformation(scene, layout_, weights_, frame_);
+    updateDeformedBounds(scene, layout_, frame_);
+  }
+  Bounds bounds = staticBounds_;
+  for (const std::uint32_t index : movingInstances_) bounds.extend(instanceWorldBounds(scene, scene.instances[index]));
   if (moves()) scene.bounds = bounds;
 }
 

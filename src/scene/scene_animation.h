@@ -6,9 +6,10 @@
 // matrices (parents before children) and the instances on them (world, mirrored), and recomputes the
 // scene bounds from the cached bounds of everything static plus the moving instances. Nothing else is
 // touched: a static subtree keeps its matrices bit for bit.
-// Not moved (yet): skinned instances (MeshInstance::skinned: the node's transform does not place a skinned
-// mesh, and skinning is still to come), cameras and lights (placed at load). Weights channels are
-// evaluated (weights()) but not applied: morph targets are still to come.
+// Deformed instances (skinned or morphed, scene/deformation.h) are moving instances too: every apply()
+// poses their joint matrices and weights (deformationFrame(), for the GPU skinning pass) and their bounds.
+// A skinned instance's world matrix stays its placement (its node's transform does not place it).
+// Not moved (yet): cameras and lights (placed at load).
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "scene/cpu_scene.h"
+#include "scene/deformation.h"
 
 namespace salamander::scene {
 
@@ -26,7 +28,7 @@ class SceneAnimator {
   static SceneAnimator create(const CpuScene& scene, std::vector<std::uint32_t> active);
 
   // Whether apply() moves anything.
-  [[nodiscard]] bool moves() const { return !movingNodes_.empty(); }
+  [[nodiscard]] bool moves() const { return !movingNodes_.empty() || !movingInstances_.empty(); }
   [[nodiscard]] std::span<const std::uint32_t> activeAnimations() const { return active_; }
   // Nodes a translation, rotation or scale channel of an active animation targets (the animated nodes).
   [[nodiscard]] std::size_t animatedNodeCount() const { return animatedNodes_.size(); }
@@ -39,6 +41,9 @@ class SceneAnimator {
   void apply(CpuScene& scene, double seconds);
   // The morph weights the last apply() evaluated, per node (empty where no active channel targets it).
   [[nodiscard]] std::span<const NodeWeights> weights() const { return weights_; }
+  // The deformed instances' inputs at the last apply() (empty layout: nothing deformed).
+  [[nodiscard]] const DeformationLayout& deformationLayout() const { return layout_; }
+  [[nodiscard]] const DeformationFrame& deformationFrame() const { return frame_; }
 
  private:
   std::vector<std::uint32_t> active_;
@@ -47,6 +52,8 @@ class SceneAnimator {
   std::vector<std::uint32_t> movingInstances_;
   std::vector<NodeTransform> locals_;           // per node: the rest pose, then the last evaluation
   std::vector<NodeWeights> weights_;
+  DeformationLayout layout_;
+  DeformationFrame frame_;
   Bounds staticBounds_;  // over the instances that never move
   float duration_ = 0.0f;
 };

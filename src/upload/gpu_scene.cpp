@@ -1,6 +1,7 @@
 #include "upload/gpu_scene.h"
 
 #include <chrono>
+#include <limits>
 #include <cstring>
 #include <map>
 
@@ -115,9 +116,14 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
   GpuScene gpuScene;
   gpu::Uploader uploader(context);
 
-  // --- geometry. Empty scenes still get one-element buffers so that descriptors stay valid.
+  // --- geometry. Empty scenes still get one-element buffers so that descriptors stay valid. The deformed
+  // instances' posed vertices follow the file's (upload/gpu_deformation.h).
+  const scene::DeformationLayout deformationLayout = scene::layoutDeformation(cpu);
+  auto plan = planDeformation(cpu, deformationLayout, static_cast<std::uint32_t>(cpu.vertices.size()));
+  if (!plan) return plan.error();
   {
-    const std::size_t vertexBytes = std::max<std::size_t>(cpu.vertices.size(), 1) * sizeof(scene::Vertex);
+    const std::size_t vertexBytes =
+        std::max<std::size_t>(cpu.vertices.size() + plan->outputVertexCount, 1) * sizeof(scene::Vertex);
     auto vertices = gpu::Buffer::create(context, {.size = vertexBytes,
                                                   .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                   .category = gpu::MemoryCategory::Geometry,
@@ -134,6 +140,20 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     gpuScene.indices = std::move(indices).value();
     SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.vertices, 0, bytesOf(cpu.vertices)));
     SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.indices, 0, bytesOf(cpu.indices)));
+  }
+  const std::vector<std::uint32_t> instanceFirstJob = plan->instanceFirstJob;
+  std::vector<std::uint32_t> jobOutputs;
+  for (const shared::DeformJob& job : plan->jobs) jobOutputs.push_back(job.outputVertex);
+  {
+    scene::DeformationFrame posed;
+    if (options.deformation == nullptr && !deformationLayout.empty()) {
+      scene::poseDeformation(cpu, deformationLayout, {}, posed);
+    }
+    auto deformation = uploadDeformation(context, uploader, cpu, deformationLayout, std::move(plan).value(),
+                                         options.deformation != nullptr ? *options.deformation : posed,
+                                         gpuScene.vertices);
+    if (!deformation) return deformation.error();
+    gpuScene.deformation = std::move(deformation).value();
   }
 
   // --- textures: one GPU image per (image, colour space) actually used by a material slot, every mip
@@ -269,19 +289,24 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
   for (std::uint32_t instanceIndex = 0; instanceIndex < cpu.instances.size(); ++instanceIndex) {
     const scene::MeshInstance& instance = cpu.instances[instanceIndex];
     const scene::Mesh& mesh = cpu.meshes.at(static_cast<std::size_t>(instance.mesh));
+    std::uint32_t job = instanceFirstJob[instanceIndex];
     for (const scene::Primitive& primitive : mesh.primitives) {
       if (primitive.indexCount == 0) continue;
+      // A deformed instance draws its posed vertices (its jobs follow its drawn primitives in order).
+      const bool deformed = job != std::numeric_limits<std::uint32_t>::max();
+      const std::int32_t vertexOffset =
+          static_cast<std::int32_t>(deformed ? jobOutputs.at(job++) : primitive.vertexOffset);
       const std::uint32_t materialIndex =
           primitive.material < 0 ? defaultMaterial : static_cast<std::uint32_t>(primitive.material);
       const scene::Material& material = materials[materialIndex];
       GpuDraw draw{
           .firstIndex = primitive.firstIndex,
           .indexCount = primitive.indexCount,
-          .vertexOffset = static_cast<std::int32_t>(primitive.vertexOffset),
+          .vertexOffset = vertexOffset,
           .material = materialIndex,
           .world = instance.world,
           .previousWorld = instance.world,
-          .worldBounds = primitive.bounds.transformed(instance.world),
+          .worldBounds = deformed ? instance.deformedBounds : primitive.bounds.transformed(instance.world),
           .objectBounds = primitive.bounds,
           .instance = instanceIndex,
           .doubleSided = material.doubleSided,
@@ -323,10 +348,21 @@ void GpuScene::updateTransforms(const scene::CpuScene& scene) {
     draw.previousWorld = draw.world;
     draw.world = world;
     draw.mirrored = glm::determinant(world) < 0.0f;
-    draw.worldBounds = draw.objectBounds.transformed(world);
+    const scene::MeshInstance& instance = scene.instances.at(draw.instance);
+    draw.worldBounds = instance.deformed ? instance.deformedBounds : draw.objectBounds.transformed(world);
   }
   bounds = scene.bounds;
   ++transformVersion_;
+}
+
+void GpuScene::updateDeformation(const scene::DeformationFrame& frame) {
+  if (deformation.empty()) return;
+  SALAMANDER_CHECK(frame.jointMatrices.size() == deformation.jointMatrixCount &&
+                       frame.jointNormalMatrices.size() == deformation.jointMatrixCount &&
+                       frame.weights.size() == deformation.weightCount,
+                   "a deformation pose of another layout");
+  deformation.frame = frame;
+  ++deformation.version;
 }
 
 }  // namespace salamander::upload

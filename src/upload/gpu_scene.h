@@ -15,11 +15,14 @@
 #include "gpu/descriptors.h"
 #include "gpu/resources.h"
 #include "scene/cpu_scene.h"
+#include "scene/deformation.h"
+#include "upload/gpu_deformation.h"
 
 namespace salamander::upload {
 
 // One primitive of one mesh instance. The raster passes read `world` on the CPU when they record (push
-// constants), the culling reads worldBounds, the visibility path copies them into its draw table.
+// constants), the culling reads worldBounds, the visibility path copies them into its draw table. A deformed
+// instance's draws read its posed vertices (vertexOffset) and are bounded by MeshInstance::deformedBounds.
 struct GpuDraw {
   std::uint32_t firstIndex = 0;
   std::uint32_t indexCount = 0;
@@ -62,6 +65,9 @@ struct UploadOptions {
   // scene::SceneAnimator::movingInstances(). Their draws are the ones updateTransforms() rewrites; empty for
   // a static scene, which then never costs anything per frame.
   std::span<const std::uint32_t> movingInstances;
+  // The first pose of the deformed instances (SceneAnimator::deformationFrame()); null: posed from the
+  // scene's node worlds and its mesh and node weights.
+  const scene::DeformationFrame* deformation = nullptr;
 };
 
 class GpuScene {
@@ -69,6 +75,7 @@ class GpuScene {
   static Result<GpuScene> upload(gpu::GpuContext& context, const scene::CpuScene& scene,
                                  const UploadOptions& options = {});
 
+  // The file's vertices, then the posed vertices of the deformed instances (upload/gpu_deformation.h).
   gpu::Buffer vertices;
   gpu::Buffer indices;   // also a storage buffer: the visibility path's resolve fetches triangles from it
   gpu::Buffer materials;  // MaterialData[]
@@ -81,6 +88,7 @@ class GpuScene {
   std::vector<scene::Light> lights;
   std::vector<scene::Camera> cameras;
   scene::Bounds bounds;
+  GpuDeformation deformation;  // skins and morph targets; empty when nothing deforms
   GpuSceneStatistics statistics;
   UploadTimings timings;
 
@@ -95,6 +103,9 @@ class GpuScene {
   // frame still in flight is not affected (its push constants are in its command buffer; the visibility
   // path copies the draw table through a per-slot staging buffer).
   void updateTransforms(const scene::CpuScene& scene);
+  // Takes the deformed instances' new pose (SceneAnimator::deformationFrame(), after apply()); CPU only, the
+  // skinning pass copies it into the frame slot's buffers when it records.
+  void updateDeformation(const scene::DeformationFrame& frame);
   [[nodiscard]] std::span<const DrawReference> movingDraws() const { return movingDraws_; }
   [[nodiscard]] bool hasMovingOpaqueDraws() const { return movingOpaqueDraws_; }
   // Advances with every updateTransforms(): whoever caches something derived from the draws' transforms

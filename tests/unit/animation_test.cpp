@@ -275,19 +275,6 @@ TEST(SceneAnimator, MovesTheAnimatedSubtreeAndLeavesStaticNodesAlone) {
   EXPECT_TRUE(none.movingInstances().empty());
 }
 
-TEST(SceneAnimator, SkinnedInstancesKeepTheirRestPose) {
-  CpuScene scene = smallHierarchy();
-  scene.instances[0].skinned = true;
-  const glm::mat4 rest = scene.instances[0].world;
-  SceneAnimator animator = SceneAnimator::create(scene, {0});
-  EXPECT_EQ(std::vector<std::uint32_t>(animator.movingInstances().begin(), animator.movingInstances().end()),
-            (std::vector<std::uint32_t>{1}));
-  animator.apply(scene, 0.75);
-  EXPECT_EQ(std::memcmp(&scene.instances[0].world, &rest, sizeof(glm::mat4)), 0);
-  expectNear(glm::vec3(scene.nodes[0].world[3]), {0, 0, -6}, 1e-6f, "the node itself moves");
-  expectNear(glm::vec3(scene.instances[1].world[3]), {0, 2, -6}, 1e-6f, "the unskinned child follows");
-}
-
 // --- the sample models against a reference evaluation over their raw accessors.
 
 struct RawGltf {

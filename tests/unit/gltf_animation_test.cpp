@@ -308,10 +308,10 @@ TEST(GltfAnimation, WeightsChannelsAreParsedPerMorphTarget) {
   ASSERT_EQ(result->animations[0].samplers.size(), 1u);
   EXPECT_EQ(result->animations[0].samplers[0].valuesPerKey, 2u);
   EXPECT_EQ(result->animations[0].channels[0].path, AnimationPath::Weights);
-  ASSERT_EQ(result->warnings.size(), 1u);
-  EXPECT_CONTAINS(result->warnings[0], "morph targets are not applied yet");
+  EXPECT_TRUE(result->warnings.empty()) << result->warnings[0];
   SceneAnimator animator = SceneAnimator::create(*result, {0});
-  EXPECT_FALSE(animator.moves()) << "weights move no node";
+  EXPECT_EQ(animator.animatedNodeCount(), 0u) << "weights move no node";
+  EXPECT_TRUE(animator.moves()) << "but the morphed instance changes shape";
   animator.apply(*result, 0.5);
   ASSERT_EQ(animator.weights()[0].size(), 2u);
   EXPECT_FLOAT_EQ(animator.weights()[0][0], 0.5f);

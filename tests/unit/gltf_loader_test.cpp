@@ -279,11 +279,12 @@ const std::vector<SampleModel>& sampleModels() {
          checkDamagedHelmet(scene);
          matchesOriginalBounds("DamagedHelmet/glTF-Binary/DamagedHelmet.glb")(scene);
        }},
-      // One warning: its skin is not applied yet (issue 14), the mesh shows its rest pose.
-      {"compression/CesiumMan-meshopt.glb", 23, 1, 1, 4672, 1, 1, 1, 1, 1,
+      // Skinned: its bounds are the joints' boxes at the rest pose, as the original's.
+      {"compression/CesiumMan-meshopt.glb", 23, 1, 1, 4672, 1, 1, 1, 1, 0,
        [](const CpuScene& scene) {
-         EXPECT_NE(scene.warnings.at(0).find("skinning is not implemented yet"), std::string::npos)
-             << scene.warnings.at(0);
+         ASSERT_EQ(scene.skins.size(), 1u);
+         EXPECT_EQ(scene.skins[0].joints.size(), 19u);
+         EXPECT_TRUE(scene.instances.at(0).skinned());
          matchesOriginalBounds("animation/CesiumMan/glTF-Binary/CesiumMan.glb")(scene);
        }},
   };

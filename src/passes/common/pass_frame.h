@@ -6,6 +6,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "frame/render_graph.h"
 #include "shared/frame_types.h"
 #include "upload/gpu_scene.h"
 
@@ -28,6 +29,19 @@ struct PassFrame {
   std::vector<const upload::GpuDraw*> blendDraws;   // BLEND, back to front
   std::vector<std::vector<const upload::GpuDraw*>> cascadeDraws;  // shadow casters per cascade
   std::uint32_t cascadesToRender = 0;  // bit i: cascade i is rendered this frame, the others keep their layer
+  // The scene's vertex buffer when the skinning pass posed vertices in it this frame (passes/skinning),
+  // else invalid; and the previous frame's positions of those vertices.
+  frame::BufferHandle vertices;
+  frame::BufferHandle previousPositions;
 };
+
+// What a pass that reads vertices declares about them: a read of the posed vertex buffer with `use`
+// (StorageBufferReadGraphics for vertex pulling, StorageBufferReadCompute for the visibility resolve),
+// nothing when no skinning pass wrote it.
+inline std::vector<frame::BufferUse> vertexReads(const PassFrame& frame, frame::Use use,
+                                                 std::vector<frame::BufferUse> others = {}) {
+  if (frame.vertices.valid()) others.push_back({frame.vertices, use});
+  return others;
+}
 
 }  // namespace salamander::passes

@@ -32,7 +32,8 @@ Result<DepthPrepass> DepthPrepass::create(gpu::GpuContext& context, const Shared
 }
 
 void DepthPrepass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame) const {
-  graph.addPass("depth prepass", {{targets.depth.handle, frame::Use::DepthAttachmentWrite}}, {},
+  graph.addPass("depth prepass", {{targets.depth.handle, frame::Use::DepthAttachmentWrite}},
+                vertexReads(frame, frame::Use::StorageBufferReadGraphics),
                 [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   beginRendering(commandBuffer, targets.extent, {}, DepthAttachment{.view = targets.depth.view, .clear = 0.0f});
                   vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), shared::kFrameSet,

@@ -32,7 +32,8 @@ void ForwardBlendPass::addTo(frame::RenderGraph& graph, const FrameTargets& targ
                 {{targets.depth.handle, frame::Use::DepthAttachmentRead},
                  {targets.shadowMap.handle, frame::Use::SampledDepthFragment},
                  {targets.hdr.handle, frame::Use::ColorAttachmentReadWrite}},
-                {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
+                vertexReads(frame, frame::Use::StorageBufferReadGraphics),
+                [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   beginRendering(commandBuffer, targets.extent, {{.view = targets.hdr.view}},
                                  DepthAttachment{.view = targets.depth.view, .readOnly = true});
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());

@@ -34,7 +34,8 @@ void GBufferPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, 
                  {targets.normal.handle, frame::Use::ColorAttachmentWrite},
                  {targets.parameters.handle, frame::Use::ColorAttachmentWrite},
                  {targets.emissive.handle, frame::Use::ColorAttachmentWrite}},
-                {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
+                vertexReads(frame, frame::Use::StorageBufferReadGraphics),
+                [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   const VkClearColorValue black{};
                   beginRendering(commandBuffer, targets.extent,
                                  {{targets.albedo.view, black}, {targets.normal.view, black},

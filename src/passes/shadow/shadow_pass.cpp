@@ -36,7 +36,7 @@ Result<ShadowPass> ShadowPass::create(gpu::GpuContext& context, const SharedLayo
 void ShadowPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame, bool enabled) const {
   std::vector<frame::ImageUse> uses;
   if (frame.cascadesToRender != 0) uses.push_back({targets.shadowMap.handle, frame::Use::DepthAttachmentWrite});
-  graph.addPass("shadow cascades", uses, {},
+  graph.addPass("shadow cascades", uses, vertexReads(frame, frame::Use::StorageBufferReadGraphics),
                 [this, &targets, &frame, enabled](VkCommandBuffer commandBuffer) {
                   for (std::uint32_t cascade = 0; cascade < targets.shadowCascadeViews.size(); ++cascade) {
                     if ((frame.cascadesToRender & (1u << cascade)) == 0) continue;

@@ -240,7 +240,7 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   }
 
   graph.addPass("visibility", {{targets.depth.handle, Use::DepthAttachmentWrite}, {targets.visibility.handle, Use::ColorAttachmentWrite}},
-                {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
+                vertexReads(frame, Use::StorageBufferReadGraphics), [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   VkClearColorValue none{};
                   none.uint32[0] = shared::kVisibilityNone;
                   beginRendering(commandBuffer, targets.extent, {{targets.visibility.view, none}},
@@ -274,9 +274,10 @@ void VisibilityPass::addTo(frame::RenderGraph& graph, const FrameTargets& target
   };
   // Every compute step binds set 2, which holds the draw table: where the table moves, each declares reading
   // it (synchronization validation counts the descriptors a pipeline uses, not only what the resolve reads).
-  auto withTable = [this, tableMoves](std::vector<frame::BufferUse> uses) {
+  // Likewise the posed vertices the resolve reads, where the skinning pass wrote them.
+  auto withTable = [this, tableMoves, &frame](std::vector<frame::BufferUse> uses) {
     if (tableMoves) uses.push_back({drawTableHandle_, frame::Use::StorageBufferReadCompute});
-    return uses;
+    return vertexReads(frame, frame::Use::StorageBufferReadCompute, std::move(uses));
   };
   const std::uint32_t columns = tilesAlong(targets.extent.width);
   const std::uint32_t rows = tilesAlong(targets.extent.height);
