@@ -36,6 +36,10 @@ struct MorphDeltaData {
 };
 SHARED_CHECK(MorphDeltaData, 36);
 
+// DeformJob::flags: the primitive had no normals (flat ones were made at load, its triangles unwelded):
+// the posed triangles' face normals replace them.
+SHARED_CONST(uint, kDeformFlatNormals, 1u);
+
 // One deformed primitive of one instance: its base vertices, where its posed vertices go (in the same vertex
 // buffer, so every geometry pass reads them like any other), and its inputs.
 struct DeformJob {
@@ -49,8 +53,8 @@ struct DeformJob {
   uint morphTargetCount;  // 0: not morphed
   uint weightOffset;      // first of its morphTargetCount weights in this frame's weights
   uint previousOffset;    // first of its vertexCount previous positions
-  uint padding0;
-  uint padding1;
+  uint flags;             // kDeformFlatNormals
+  uint padding;
 };
 SHARED_CHECK(DeformJob, 48);
 

@@ -169,6 +169,8 @@ struct Primitive {
   std::uint32_t morphOffset = 0;
   std::uint32_t morphTargetCount = 0;
   std::vector<Bounds> morphDeltaBounds;
+  // The file gave no normals: flat ones were computed (triangles unwelded), and a deformed pose recomputes them.
+  bool flatNormals = false;
 };
 
 // Four joint influences of one vertex (one JOINTS_n/WEIGHTS_n pair): joint indices into the skin's joints,

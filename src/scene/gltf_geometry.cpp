@@ -144,6 +144,7 @@ class PrimitiveLoader {
     out.indexCount = static_cast<std::uint32_t>(indices.size());
     out.material = material;
     out.bounds = computeBounds(vertices);
+    out.flatNormals = !streams.hasNormal;
     appendDeformation(std::move(deformation).value(), vertices, scene, out);
     scene.vertices.insert(scene.vertices.end(), vertices.begin(), vertices.end());
     scene.indices.insert(scene.indices.end(), indices.begin(), indices.end());

@@ -23,7 +23,8 @@ std::span<const std::uint8_t> bytesOf(const std::vector<T>& values) {
 
 Result<gpu::Buffer> storageBuffer(gpu::GpuContext& context, std::size_t bytes, const std::string& name) {
   return gpu::Buffer::create(context, {.size = std::max<std::size_t>(bytes, 16),
-                                       .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                                VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                        .category = gpu::MemoryCategory::Geometry,
                                        .name = name});
 }
@@ -58,8 +59,8 @@ Result<DeformationPlan> planDeformation(const scene::CpuScene& scene, const scen
           .morphTargetCount = weightOffset < 0 ? 0u : primitive.morphTargetCount,
           .weightOffset = weightOffset < 0 ? 0u : static_cast<std::uint32_t>(weightOffset),
           .previousOffset = static_cast<std::uint32_t>(output - firstOutputVertex),
-          .padding0 = 0,
-          .padding1 = 0,
+          .flags = primitive.flatNormals ? shared::kDeformFlatNormals : 0u,
+          .padding = 0,
       });
       plan.maxJobVertices = std::max(plan.maxJobVertices, primitive.vertexCount);
       output += primitive.vertexCount;

@@ -125,7 +125,9 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     const std::size_t vertexBytes =
         std::max<std::size_t>(cpu.vertices.size() + plan->outputVertexCount, 1) * sizeof(scene::Vertex);
     auto vertices = gpu::Buffer::create(context, {.size = vertexBytes,
-                                                  .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                  // TRANSFER_SRC: the posed vertices can be read back (tests, tools).
+                                                  .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                                           VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                                   .category = gpu::MemoryCategory::Geometry,
                                                   .name = cpu.name + " vertices"});
     if (!vertices) return vertices.error();

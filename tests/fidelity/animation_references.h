@@ -1,4 +1,5 @@
-// The project's own Sample Viewer references of node-animated models (issue 14), in
+// The project's own Sample Viewer references of animated models (issue 14: node animation, skins, morph
+// targets), in
 // tests/reference/animation: per model and time one PNG without background (tone mapping none, gamma 2.2,
 // black where no model is: the mask and the model's pixels in one image) and a trimmed copy of the .json
 // render.sh wrote beside it (camera, clip planes, animation request, rendering parameters). Made with
@@ -44,6 +45,51 @@ inline const std::vector<AnimationReference>& animationReferences() {
       {"AnimatedTriangle", "animation/AnimatedTriangle/glTF/AnimatedTriangle.gltf", 0.0, "AnimatedTriangle_t0_nobg"},
       {"AnimatedTriangle", "animation/AnimatedTriangle/glTF/AnimatedTriangle.gltf", 0.4, "AnimatedTriangle_t0p4_nobg"},
       {"AnimatedTriangle", "animation/AnimatedTriangle/glTF/AnimatedTriangle.gltf", 0.9, "AnimatedTriangle_t0p9_nobg"},
+      // Skins and morph targets (the skinning pass); MorphPrimitivesTest has static weights only.
+      {"CesiumMan", "animation/CesiumMan/glTF-Binary/CesiumMan.glb", 0.0,
+       "CesiumMan_t0_nobg"},
+      {"CesiumMan", "animation/CesiumMan/glTF-Binary/CesiumMan.glb", 0.9,
+       "CesiumMan_t0p9_nobg"},
+      {"CesiumMan", "animation/CesiumMan/glTF-Binary/CesiumMan.glb", 1.9,
+       "CesiumMan_t1p9_nobg"},
+      {"RiggedSimple", "animation/RiggedSimple/glTF-Binary/RiggedSimple.glb", 0.0,
+       "RiggedSimple_t0_nobg"},
+      {"RiggedSimple", "animation/RiggedSimple/glTF-Binary/RiggedSimple.glb", 1.0,
+       "RiggedSimple_t1_nobg"},
+      {"RiggedSimple", "animation/RiggedSimple/glTF-Binary/RiggedSimple.glb", 2.0,
+       "RiggedSimple_t2_nobg"},
+      {"SimpleSkin", "animation/SimpleSkin/glTF/SimpleSkin.gltf", 0.0,
+       "SimpleSkin_t0_nobg"},
+      {"SimpleSkin", "animation/SimpleSkin/glTF/SimpleSkin.gltf", 2.5,
+       "SimpleSkin_t2p5_nobg"},
+      {"SimpleSkin", "animation/SimpleSkin/glTF/SimpleSkin.gltf", 5.4,
+       "SimpleSkin_t5p4_nobg"},
+      {"RecursiveSkeletons", "animation/RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb", 0.0,
+       "RecursiveSkeletons_t0_nobg"},
+      {"RecursiveSkeletons", "animation/RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb", 1.0,
+       "RecursiveSkeletons_t1_nobg"},
+      {"RecursiveSkeletons", "animation/RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb", 1.9,
+       "RecursiveSkeletons_t1p9_nobg"},
+      {"SimpleMorph", "animation/SimpleMorph/glTF/SimpleMorph.gltf", 0.0,
+       "SimpleMorph_t0_nobg"},
+      {"SimpleMorph", "animation/SimpleMorph/glTF/SimpleMorph.gltf", 1.5,
+       "SimpleMorph_t1p5_nobg"},
+      {"SimpleMorph", "animation/SimpleMorph/glTF/SimpleMorph.gltf", 3.9,
+       "SimpleMorph_t3p9_nobg"},
+      {"AnimatedMorphCube", "animation/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb", 0.0,
+       "AnimatedMorphCube_t0_nobg"},
+      {"AnimatedMorphCube", "animation/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb", 1.3,
+       "AnimatedMorphCube_t1p3_nobg"},
+      {"AnimatedMorphCube", "animation/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb", 4.1,
+       "AnimatedMorphCube_t4p1_nobg"},
+      {"MorphStressTest", "animation/MorphStressTest/glTF-Binary/MorphStressTest.glb", 0.0,
+       "MorphStressTest_t0_nobg"},
+      {"MorphStressTest", "animation/MorphStressTest/glTF-Binary/MorphStressTest.glb", 0.9,
+       "MorphStressTest_t0p9_nobg"},
+      {"MorphStressTest", "animation/MorphStressTest/glTF-Binary/MorphStressTest.glb", 9.3,
+       "MorphStressTest_t9p3_nobg"},
+      {"MorphPrimitivesTest", "animation/MorphPrimitivesTest/glTF-Binary/MorphPrimitivesTest.glb", 0.0,
+       "MorphPrimitivesTest_t0_nobg"},
   };
   return references;
 }

@@ -62,6 +62,7 @@ class ModelRenderer {
       animator = scene::SceneAnimator::create(*cpu, std::move(all).value());
       animator.apply(*cpu, *animationTime);
       options.movingInstances = animator.movingInstances();
+      options.deformation = &animator.deformationFrame();
     }
     auto gpuScene = upload::GpuScene::upload(context, *cpu, options);
     if (!gpuScene) return gpuScene.error();

@@ -3,7 +3,7 @@
 // the same pose renders, on both G-buffer paths; an animated cube lands on the pixels its evaluated world
 // matrix projects to; a time before the first key is the first key; the shadow of a moving box moves with
 // it although the shadow cache keeps unchanged cascades; both G-buffer and both lighting paths agree on an
-// animated frame; skinned and morphed models keep their rest pose (their animation is still to come).
+// animated frame. Skins and morph targets: tests/gpu/skinning_render_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,60 +15,15 @@
 #include "scene/gltf_loader.h"
 #include "scene/scene_animation.h"
 #include "support/gpu_test_support.h"
+#include "support/animated_render.h"
 #include "support/render_helpers.h"
 #include "support/test_paths.h"
 
 namespace salamander::test {
 namespace {
 
-constexpr VkExtent2D kExtent{256, 192};
+constexpr VkExtent2D kExtent = kAnimatedExtent;
 const char* const kInterpolationTest = "animation/InterpolationTest/glTF-Binary/InterpolationTest.glb";
-
-// A scene on the GPU that an animator poses frame by frame.
-struct AnimatedRender {
-  scene::CpuScene cpu;
-  scene::SceneAnimator animator;
-  std::unique_ptr<upload::GpuScene> gpu;
-  std::unique_ptr<output::HeadlessSession> session;
-
-  void pose(double seconds) {
-    animator.apply(cpu, seconds);
-    gpu->updateTransforms(cpu);
-  }
-};
-
-// Uploads `cpu` with the animations `selection` posed at `seconds`. ASSERTs through the caller's
-// ASSERT_NO_FATAL_FAILURE.
-void prepare(gpu::GpuContext& context, scene::CpuScene cpu, const std::string& selection, double seconds,
-             const passes::Environment& environment, AnimatedRender& render, VkFormat format = VK_FORMAT_R8G8B8A8_SRGB) {
-  render.cpu = std::move(cpu);
-  auto selected = scene::selectAnimations(render.cpu.animations, selection);
-  ASSERT_TRUE(selected.ok()) << selected.error().message;
-  render.animator = scene::SceneAnimator::create(render.cpu, std::move(selected).value());
-  render.animator.apply(render.cpu, seconds);
-  auto gpuScene = upload::GpuScene::upload(context, render.cpu, {.movingInstances = render.animator.movingInstances()});
-  ASSERT_TRUE(gpuScene.ok()) << gpuScene.error().message;
-  render.gpu = std::make_unique<upload::GpuScene>(std::move(gpuScene).value());
-  auto session = output::HeadlessSession::create(context, *render.gpu, environment,
-                                                 {.extent = kExtent, .format = format, .shadowResolution = 1024});
-  ASSERT_TRUE(session.ok()) << session.error().message;
-  render.session = std::move(session).value();
-}
-
-bool sameBytes(const output::ReadbackImage& a, const output::ReadbackImage& b) {
-  return a.rgba8 == b.rgba8 && a.rgbaFloat == b.rgbaFloat;
-}
-
-// Mean absolute difference per channel in 8-bit code values, the largest over R, G and B.
-double meanDifference(const output::ReadbackImage& a, const output::ReadbackImage& b) {
-  double sums[3] = {0, 0, 0};
-  for (std::size_t index = 0; index < a.rgba8.size(); ++index) {
-    if (index % 4 == 3) continue;
-    sums[index % 4] += std::abs(int(a.rgba8[index]) - int(b.rgba8[index]));
-  }
-  const double pixels = double(a.width) * a.height;
-  return std::max({sums[0], sums[1], sums[2]}) / pixels;
-}
 
 class AnimationRenderTest : public GpuTest {
  protected:
@@ -315,27 +270,6 @@ TEST_F(AnimationRenderTest, BothGBufferAndBothLightingPathsRenderTheSameAnimated
     EXPECT_LT(meanDifference(reference, image), 1.0)
         << renderer::gbufferPathName(gbuffer) << " G-buffer, "
         << (lighting == renderer::LightingPath::Compute ? "compute" : "fragment") << " lighting";
-  }
-}
-
-// Until skinning and morph targets land (issue 14), models that use them render their rest pose whatever
-// the animation time: the channels on their joints move no drawn node, and weights move nothing.
-TEST_F(AnimationRenderTest, SkinnedAndMorphedModelsKeepTheirRestPose) {
-  for (const char* relative : {"animation/RiggedSimple/glTF-Binary/RiggedSimple.glb",
-                               "animation/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb"}) {
-    SCOPED_TRACE(relative);
-    SKIP_WITHOUT_ASSET(assetPath(relative));
-    auto loaded = loadAsset(relative);
-    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-    ASSERT_FALSE(loaded->animations.empty());
-    const renderer::CameraState camera = renderer::frameBounds(loaded->bounds, glm::radians(45.0f));
-    const renderer::RenderSettings settings = settingsFor(renderer::GBufferPath::Raster, renderer::LightingPath::Fragment);
-    AnimatedRender& rest = newRender();
-    ASSERT_NO_FATAL_FAILURE(prepare(context(), *loaded, "none", 0.0, environment(), rest));
-    AnimatedRender& playing = newRender();
-    ASSERT_NO_FATAL_FAILURE(prepare(context(), *loaded, "all", 0.7, environment(), playing));
-    EXPECT_TRUE(playing.animator.movingInstances().empty());
-    EXPECT_TRUE(sameBytes(rest.session->render(1, camera, settings), playing.session->render(1, camera, settings)));
   }
 }
 

@@ -25,26 +25,28 @@ vec3 normalizedOrZero(vec3 value) {
   return length2 > 0.0 ? value * inversesqrt(length2) : value;
 }
 
-void main() {
-  uint jobIndex = push.jobBase + gl_WorkGroupID.y;
-  if (jobIndex >= push.jobCount) return;
-  DeformJob job = jobs[jobIndex];
-  uint vertex = gl_GlobalInvocationID.x;
-  if (vertex >= job.vertexCount) return;
+struct Posed {
+  vec3 position;
+  vec3 normal;
+  vec3 tangent;
+  bool changed;  // a weight or a skin applied: the normal and tangent are to be normalized
+};
 
+// Vertex `vertex` of `job` morphed and skinned.
+Posed pose(DeformJob job, uint vertex) {
   Vertex base = vertices[job.sourceVertex + vertex];
-  vec3 position = base.position;
-  vec3 normal = base.normal;
-  vec3 tangent = base.tangent.xyz;
+  Posed posed = Posed(base.position, base.normal, base.tangent.xyz, false);
   for (uint targetIndex = 0; targetIndex < job.morphTargetCount; ++targetIndex) {
     float weight = weights[job.weightOffset + targetIndex];
     if (weight == 0.0) continue;
+    posed.changed = true;
     MorphDeltaData delta = deltas[job.morphOffset + targetIndex * job.vertexCount + vertex];
-    position += weight * delta.position;
-    normal += weight * delta.normal;
-    tangent += weight * delta.tangent;
+    posed.position += weight * delta.position;
+    posed.normal += weight * delta.normal;
+    posed.tangent += weight * delta.tangent;
   }
   if (job.influenceSets > 0) {
+    posed.changed = true;
     mat4 skin = mat4(0.0);
     mat4 normalSkin = mat4(0.0);
     for (uint setIndex = 0; setIndex < job.influenceSets; ++setIndex) {
@@ -59,15 +61,39 @@ void main() {
         normalSkin += weight * jointMatrices[push.jointMatrixCount + joint];
       }
     }
-    position = (skin * vec4(position, 1.0)).xyz;
-    normal = mat3(normalSkin) * normal;
-    tangent = mat3(skin) * tangent;
+    posed.position = (skin * vec4(posed.position, 1.0)).xyz;
+    posed.normal = mat3(normalSkin) * posed.normal;
+    posed.tangent = mat3(skin) * posed.tangent;
+  }
+  return posed;
+}
+
+void main() {
+  uint jobIndex = push.jobBase + gl_WorkGroupID.y;
+  if (jobIndex >= push.jobCount) return;
+  DeformJob job = jobs[jobIndex];
+  uint vertex = gl_GlobalInvocationID.x;
+  if (vertex >= job.vertexCount) return;
+
+  Posed posed = pose(job, vertex);
+  vec3 normal = posed.changed ? normalizedOrZero(posed.normal) : posed.normal;
+  vec3 tangent = posed.changed ? normalizedOrZero(posed.tangent) : posed.tangent;
+  if ((job.flags & kDeformFlatNormals) != 0u && posed.changed) {
+    // The primitive had no normals: its triangles were unwelded (vertices 3t, 3t+1, 3t+2) and get the
+    // normal of their posed face, as flat shading of the posed mesh gives.
+    uint first = vertex - vertex % 3u;
+    vec3 corners[3];
+    for (uint corner = 0; corner < 3u; ++corner) {
+      corners[corner] = first + corner == vertex ? posed.position : pose(job, first + corner).position;
+    }
+    vec3 face = cross(corners[1] - corners[0], corners[2] - corners[0]);
+    normal = dot(face, face) > 0.0 ? normalize(face) : vec3(0.0, 0.0, 1.0);
   }
 
   uint outputIndex = job.outputVertex + vertex;
   uint previousIndex = job.previousOffset + vertex;
-  previousPositions[previousIndex] = vec4(push.resetHistory != 0u ? position : vertices[outputIndex].position, 1.0);
-  vertices[outputIndex].position = position;
-  vertices[outputIndex].normal = normalizedOrZero(normal);
-  vertices[outputIndex].tangent.xyz = normalizedOrZero(tangent);
+  previousPositions[previousIndex] = vec4(push.resetHistory != 0u ? posed.position : vertices[outputIndex].position, 1.0);
+  vertices[outputIndex].position = posed.position;
+  vertices[outputIndex].normal = normal;
+  vertices[outputIndex].tangent.xyz = tangent;
 }
