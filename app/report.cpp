@@ -1,5 +1,7 @@
 #include "app/report.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -35,6 +37,19 @@ std::string formatReport(const RunReport& report) {
                         loaded.animator.activeAnimations().size(), loaded.cpu.animations.size(),
                         loaded.animator.animatedNodeCount(), statistics.movingDraws, loaded.animationTime);
   }
+  const upload::DeformationStatistics& deformation = loaded.gpu.deformation.statistics;
+  if (!loaded.gpu.deformation.empty()) {
+    text += fmt::format("skinning: {} skins, {} joints, {} skinned and {} morphed instances, {} morph targets, "
+                        "{} vertices posed a frame\n",
+                        loaded.cpu.skins.size(), deformation.joints, deformation.skinnedInstances,
+                        deformation.morphedInstances, deformation.morphTargets, deformation.vertices);
+  }
+  if (!loaded.poseMilliseconds.empty()) {
+    std::vector<double> sorted = loaded.poseMilliseconds;
+    std::sort(sorted.begin(), sorted.end());
+    text += fmt::format("animation CPU pose per frame: median {:.3f} ms, max {:.3f} ms over {} frames\n",
+                        sorted[sorted.size() / 2], sorted.back(), sorted.size());
+  }
   text += fmt::format("load: parse {:.0f} ms, decode {:.0f} ms, process {:.0f} ms, upload {:.0f} ms, environment "
                       "{:.0f} ms (cube {:.0f}, irradiance {:.0f}, prefilter {:.0f}, BRDF LUT {:.0f}), total {:.0f} ms\n",
                       times.sceneParseMs, times.sceneDecodeMs, times.sceneProcessMs, times.uploadMs,
@@ -64,6 +79,7 @@ Status writeReportJson(const RunReport& report, const std::string& path) {
   const LoadedScene& loaded = *report.scene;
   nlohmann::json playing = nlohmann::json::array();
   for (const std::uint32_t index : loaded.animator.activeAnimations()) playing.push_back(index);
+  const upload::DeformationStatistics& deformation = loaded.gpu.deformation.statistics;
   // Animation (issue 14): what plays, how much of the scene it moves, and the last frame's time.
   json["animation"] = {{"animations", loaded.cpu.animations.size()},
                        {"playing", playing},
@@ -71,7 +87,14 @@ Status writeReportJson(const RunReport& report, const std::string& path) {
                        {"movingInstances", loaded.animator.movingInstances().size()},
                        {"movingDraws", statistics.movingDraws},
                        {"duration", loaded.animator.duration()},
-                       {"time", loaded.animationTime}};
+                       {"time", loaded.animationTime},
+                       {"skins", loaded.cpu.skins.size()},
+                       {"joints", deformation.joints},
+                       {"skinnedInstances", deformation.skinnedInstances},
+                       {"morphedInstances", deformation.morphedInstances},
+                       {"morphTargets", deformation.morphTargets},
+                       {"posedVertices", deformation.vertices},
+                       {"cpuPoseMs", loaded.poseMilliseconds}};
   json["loadMs"] = {{"parse", times.sceneParseMs},
                     {"decode", times.sceneDecodeMs},
                     {"process", times.sceneProcessMs},

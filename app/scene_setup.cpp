@@ -38,9 +38,11 @@ passes::EnvironmentSettings environmentSettingsFor(const Options& options, bool 
 void LoadedScene::setAnimationTime(double seconds) {
   animationTime = seconds;
   if (!animator.moves()) return;
+  const auto start = std::chrono::steady_clock::now();
   animator.apply(cpu, seconds);
   gpu.updateTransforms(cpu);
   if (!animator.deformationLayout().empty()) gpu.updateDeformation(animator.deformationFrame());
+  poseMilliseconds.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 Status prepareAnimation(LoadedScene& loaded, const Options& options) {

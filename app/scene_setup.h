@@ -40,6 +40,9 @@ struct LoadedScene {
   // Poses cpu at `seconds` and hands the draws' new transforms to gpu (CPU only, see GpuScene); nothing
   // for a scene that does not move.
   void setAnimationTime(double seconds);
+  // CPU milliseconds of each setAnimationTime() that posed something (evaluation, hierarchy, joints, weights,
+  // bounds, the GPU scene's CPU copies): what --stats and bench report as the animation's CPU cost.
+  std::vector<double> poseMilliseconds;
 };
 
 Result<scene::CpuScene> loadCpuScene(const Options& options);

@@ -34,6 +34,11 @@ WindowApp::WindowApp(const Options& options, output::Window& window, gpu::GpuCon
   animation_.speed = options.animationSpeed;
   animation_.duration = scene.animator.duration();
   animation_.animatedNodes = scene.animator.animatedNodeCount();
+  const upload::DeformationStatistics& deformation = scene.gpu.deformation.statistics;
+  animation_.joints = deformation.joints;
+  animation_.skinnedInstances = deformation.skinnedInstances;
+  animation_.morphedInstances = deformation.morphedInstances;
+  animation_.morphTargets = deformation.morphTargets;
   for (const scene::Animation& clip : scene.cpu.animations) {
     animation_.animations.push_back({.name = clip.name, .duration = clip.duration});
   }
@@ -130,6 +135,9 @@ void WindowApp::advanceAnimation(double seconds) {
   if (animation_.time == posedTime_) return;
   posedTime_ = animation_.time;
   scene_.setAnimationTime(animation_.time);
+  // The overlay shows the last pose's CPU time; the window keeps no history of them.
+  animation_.poseMilliseconds = scene_.poseMilliseconds.back();
+  scene_.poseMilliseconds.clear();
 }
 
 void WindowApp::updateTitle(double now) {

@@ -51,6 +51,12 @@ struct AnimationControls {
   };
   std::vector<Entry> animations;  // every animation of the file
   std::size_t animatedNodes = 0;
+  // Skins and morph targets (the skinning pass's inputs) and the CPU time of the last pose.
+  std::size_t joints = 0;
+  std::size_t skinnedInstances = 0;
+  std::size_t morphedInstances = 0;
+  std::size_t morphTargets = 0;
+  double poseMilliseconds = 0.0;
 };
 
 // What one frame of the overlay shows and edits. Pointers may be null where a value does not apply

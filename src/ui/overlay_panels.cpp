@@ -211,7 +211,11 @@ void animationSection(AnimationControls& animation) {
   if (ImGui::SliderFloat("time", &time, 0.0f, std::max(animation.duration, 1e-3f), "%.3f s")) animation.time = time;
   float speed = static_cast<float>(animation.speed);
   if (ImGui::SliderFloat("speed", &speed, -2.0f, 4.0f, "x%.2f")) animation.speed = speed;
-  ImGui::Text("%zu animated nodes", animation.animatedNodes);
+  ImGui::Text("%zu animated nodes, CPU pose %.3f ms", animation.animatedNodes, animation.poseMilliseconds);
+  if (animation.skinnedInstances + animation.morphedInstances > 0) {
+    ImGui::Text("%zu joints, %zu skinned, %zu morphed (%zu targets)", animation.joints, animation.skinnedInstances,
+                animation.morphedInstances, animation.morphTargets);
+  }
   for (const AnimationControls::Entry& entry : animation.animations) {
     if (entry.playing) {
       ImGui::Text("%s  (%.2f s)", entry.name.c_str(), entry.duration);

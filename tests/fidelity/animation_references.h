@@ -6,7 +6,9 @@
 //   ../shared/tools/khronos-reference/render.sh --batch JOBS --hdr ../shared/assets/hdri/venice_sunset_1k.hdr
 //       --size 512x512   (AnimatedCube at 256x256: its texture compresses badly, and it fills the frame)
 // where each job is {model, out, animation: "all", time: T, background: 0, tonemap: "none"} (BoxAnimated
-// with margin 3, see ../shared/assets/animation/README.md). The automatic camera frames the rest pose, so the
+// with margin 3, see ../shared/assets/animation/README.md; MorphStressTest at 1024x320 with eye 0,0.2,5.4, target
+// 0,0.2,0 and yfov 15, because the automatic square framing leaves its textured row of bars so small that the
+// texture's minification alone differs by 27 dB, against 46 dB framed this way). The automatic camera frames the rest pose, so the
 // three times of a model share one camera. Header-only (see reference_set.h).
 #pragma once
 
