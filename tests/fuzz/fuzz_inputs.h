@@ -93,6 +93,9 @@ inline std::string checkGltfScene(const Result<scene::CpuScene>& result, const s
     posed.nodes = loaded.nodes;
     posed.instances = loaded.instances;
     posed.animations = loaded.animations;
+    posed.skins = loaded.skins;
+    posed.skinInfluences = loaded.skinInfluences;
+    posed.morphDeltas = loaded.morphDeltas;
     posed.bounds = loaded.bounds;
     auto all = scene::selectAnimations(posed.animations, "all");
     if (!all.ok()) return "--animation all failed: " + all.error().message;

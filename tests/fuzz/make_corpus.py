@@ -374,6 +374,52 @@ cubic["buffers"][0]["byteLength"] = len(cubic_binary)
 write("gltf", "animated_cubicspline_morph.glb", glb(cubic, cubic_binary))
 
 
+# A skinned triangle (JOINTS_0 unsigned byte, WEIGHTS_0 float, two joints with inverse bind matrices, the
+# second rotated by a LINEAR channel) and the same mesh drawn three times by EXT_mesh_gpu_instancing.
+def skinned_instanced():
+    document = triangle()
+    extra = b""
+    base = len(binary)
+
+    def add(data, accessor):
+        nonlocal extra
+        document["bufferViews"].append({"buffer": 0, "byteOffset": base + len(extra), "byteLength": len(data)})
+        extra += data
+        while len(extra) % 4:
+            extra += b"\0"
+        accessor["bufferView"] = len(document["bufferViews"]) - 1
+        document["accessors"].append(accessor)
+        return len(document["accessors"]) - 1
+
+    joints = add(struct.pack("<12B", 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0),
+                 {"componentType": 5121, "count": 3, "type": "VEC4"})
+    weights = add(struct.pack("<12f", 1, 0, 0, 0, 1, 0, 0, 0, 0.5, 0.5, 0, 0),
+                  {"componentType": 5126, "count": 3, "type": "VEC4"})
+    identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]
+    inverse_bind = add(struct.pack("<32f", *(identity + identity[:12] + [-1, 0, 0, 1])),
+                       {"componentType": 5126, "count": 2, "type": "MAT4"})
+    times = add(struct.pack("<2f", 0, 1), {"componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]})
+    turns = add(struct.pack("<8f", 0, 0, 0, 1, 0, 0, 0.7071068, 0.7071068),
+                {"componentType": 5126, "count": 2, "type": "VEC4"})
+    offsets = add(struct.pack("<9f", 0, 0, 0, 2, 0, 0, 4, 0, 0), {"componentType": 5126, "count": 3, "type": "VEC3"})
+    document["meshes"][0]["primitives"][0]["attributes"].update({"JOINTS_0": joints, "WEIGHTS_0": weights})
+    document["nodes"] = [{"mesh": 0, "skin": 0}, {"name": "root joint", "children": [2]},
+                         {"name": "tip joint", "translation": [1, 0, 0]},
+                         {"mesh": 0, "translation": [0, 2, 0],
+                          "extensions": {"EXT_mesh_gpu_instancing": {"attributes": {"TRANSLATION": offsets}}}}]
+    document["scenes"][0]["nodes"] = [0, 1, 3]
+    document["skins"] = [{"joints": [1, 2], "inverseBindMatrices": inverse_bind, "skeleton": 1}]
+    document["animations"] = [{"samplers": [{"input": times, "output": turns}],
+                               "channels": [{"sampler": 0, "target": {"node": 2, "path": "rotation"}}]}]
+    document["extensionsUsed"] = ["EXT_mesh_gpu_instancing"]
+    document["buffers"][0]["byteLength"] = len(binary) + len(extra)
+    return document, binary + extra
+
+
+skinned, skinned_binary = skinned_instanced()
+write("gltf", "skinned_instanced.glb", glb(skinned, skinned_binary))
+
+
 # --- Radiance .hdr: flat (width < 8) and new-style run-length scanlines.
 def rle_scanline(pixels):
     """New-style RLE of one scanline: each of the 4 channels as runs (> 128) and dumps (<= 128)."""
