@@ -114,6 +114,8 @@ class SynchronizationValidationTest : public GpuTest {
                 static_cast<std::size_t>(scene.triangleCount()), secondsSince(start));
   }
 
+  void renderAnimated(const char* relative);
+
   void renderAsset(const std::string& relative, VkExtent2D extent) {
     const std::filesystem::path path = assetPath(relative);
     SKIP_WITHOUT_ASSET(path);
@@ -148,8 +150,11 @@ TEST_F(SynchronizationValidationTest, Sponza) {
 // between them are a write-after-write hazard, reported as an error. (The suite above relies on this.)
 // Node animation (issue 14): every frame poses the scene anew (frames in flight), so the visibility path
 // copies its draw table from a per-slot staging buffer each frame and the shadow cache is invalidated.
-TEST_F(SynchronizationValidationTest, AnimatedSceneMovingEveryFrame) {
-  const std::filesystem::path path = assetPath("animation/InterpolationTest/glTF-Binary/InterpolationTest.glb");
+// An animated model posed every frame, two frames in flight, through both G-buffer paths: node transforms,
+// the visibility draw table's copies and, for skins and morph targets, the skinning pass writing the vertex
+// buffer that the previous frame's passes read.
+void SynchronizationValidationTest::renderAnimated(const char* relative) {
+  const std::filesystem::path path = assetPath(relative);
   SKIP_WITHOUT_ASSET(path);
   auto loaded = scene::loadGltf(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
@@ -158,7 +163,8 @@ TEST_F(SynchronizationValidationTest, AnimatedSceneMovingEveryFrame) {
   ASSERT_TRUE(all.ok());
   scene::SceneAnimator animator = scene::SceneAnimator::create(cpu, std::move(all).value());
   Counts before = counts();
-  auto gpuScene = upload::GpuScene::upload(context(), cpu, {.movingInstances = animator.movingInstances()});
+  auto gpuScene = upload::GpuScene::upload(context(), cpu, {.movingInstances = animator.movingInstances(),
+                                                            .deformation = &animator.deformationFrame()});
   ASSERT_TRUE(gpuScene.ok()) << gpuScene.error().message;
   auto environment = passes::bakeEnvironment(context(), testSky(), fastEnvironmentSettings());
   ASSERT_TRUE(environment.ok()) << environment.error().message;
@@ -171,6 +177,7 @@ TEST_F(SynchronizationValidationTest, AnimatedSceneMovingEveryFrame) {
   auto pose = [&](std::uint32_t) {
     animator.apply(cpu, 0.1 * ++frames);
     gpuScene->updateTransforms(cpu);
+    if (!animator.deformationLayout().empty()) gpuScene->updateDeformation(animator.deformationFrame());
   };
   renderer::RenderSettings visibility;
   visibility.gbuffer = renderer::GBufferPath::Visibility;
@@ -186,6 +193,18 @@ TEST_F(SynchronizationValidationTest, AnimatedSceneMovingEveryFrame) {
   before = counts();
   (void)(*session)->render(2, camera, visibility);  // still frames after moving ones: no table copy
   expectNoNewMessages(before, "still frames after moving ones");
+}
+
+TEST_F(SynchronizationValidationTest, AnimatedSceneMovingEveryFrame) {
+  renderAnimated("animation/InterpolationTest/glTF-Binary/InterpolationTest.glb");
+}
+
+TEST_F(SynchronizationValidationTest, SkinnedSceneMovingEveryFrame) {
+  renderAnimated("animation/CesiumMan/glTF-Binary/CesiumMan.glb");
+}
+
+TEST_F(SynchronizationValidationTest, MorphedSceneMovingEveryFrame) {
+  renderAnimated("animation/AnimatedMorphCube/glTF-Binary/AnimatedMorphCube.glb");
 }
 
 TEST(SynchronizationValidationControl, AMissingBarrierIsReported) {
