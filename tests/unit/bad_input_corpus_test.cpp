@@ -613,6 +613,34 @@ TEST(CommandLine, AnimationOptions) {
   EXPECT_DOUBLE_EQ(stats["animation"]["time"].get<double>(), 0.3);
 }
 
+// A skinned and instanced file through the CLI: --stats counts the skin, its joints and the posed vertices
+// and records the pose's CPU time.
+TEST(CommandLine, SkinnedSceneStatistics) {
+  SKIP_WITHOUT_SALAMANDER();
+  const fs::path directory = scratchDirectory();
+  const std::string scene = (fs::path(__FILE__).parent_path().parent_path() / "fuzz" / "corpus" / "gltf" /
+                             "skinned_instanced.glb").string();
+  // Three frames: the first frames' timestamps are read back by the later ones.
+  std::vector<std::string> arguments = fastRender({scene, "--time", "0.5", "--stats", (directory / "stats.json").string()},
+                                                  directory / "out.png");
+  const auto frames = std::find(arguments.begin(), arguments.end(), "--frames");
+  ASSERT_NE(frames, arguments.end());
+  *(frames + 1) = "3";
+  const ProcessRun posed = runSalamander(arguments);
+  ASSERT_EQ(posed.exitCode, 0) << posed.output;
+  const Json stats = Json::parse(std::ifstream(directory / "stats.json"));
+  const Json& animation = stats["animation"];
+  EXPECT_EQ(animation["skins"], 1) << stats.dump();
+  EXPECT_EQ(animation["joints"], 2);
+  EXPECT_EQ(animation["skinnedInstances"], 1);
+  EXPECT_EQ(animation["morphedInstances"], 0);
+  EXPECT_EQ(animation["posedVertices"], 3);
+  EXPECT_TRUE(animation["cpuPoseMs"].is_array());
+  bool timed = false;
+  for (const Json& pass : stats["gpuPassesMs"]) timed = timed || pass.value("name", "") == "skinning";
+  EXPECT_TRUE(timed) << "the skinning pass is in the per-pass table";
+}
+
 // --- the fuzzers' committed inputs, replayed through the same harness the fuzz targets run.
 TEST(FuzzRegressions, ReplayCommittedInputs) {
   const fs::path fuzzDirectory = fs::path(__FILE__).parent_path().parent_path() / "fuzz";
