@@ -82,6 +82,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   std::string lighting = "compute";
   std::string gbuffer = "visibility";
   std::string shadowCache = "on";
+  std::string antiAliasing = "none";
 
   auto addCommon = [&](CLI::App& command) {
     command.add_option("scene", options.scenePath, "glTF 2.0 scene (.gltf or .glb); none: the built-in default scene");
@@ -104,6 +105,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--bloom", options.settings.bloomStrength,
                        "bloom strength 0..1: hdr = mix(hdr, bloom, STRENGTH); 0 turns it off (default 0 headless and "
                        "bench, 0.04 in the window)");
+    command.add_option("--aa", antiAliasing,
+                       "post-process anti-aliasing: none or fxaa (FXAA 3.11 on the HDR image, edges in tone-mapped "
+                       "luma); default none for now: TAA will become the default");
     command.add_option("--sun", sun, "\"azimuth,elevation,lux[,r,g,b]\" in degrees, lux and linear colour, or off");
     command.add_option("--env-rotation", options.settings.environmentRotationDegrees,
                        "environment rotation in degrees about +Y, the Khronos Sample Viewer's convention (default 90)");
@@ -146,6 +150,10 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   app.add_option("--capture", options.capturePath, "take a RenderDoc capture of one frame (run under renderdoccmd)");
   app.add_option("--vsync", vsync, "on or off (window mode)");
   app.add_flag("--overlay", options.overlay, "draw the statistics overlay in headless output too");
+  app.add_option("--supersample", options.supersample,
+                 "headless: render N frames of the still view, each jittered by the next Halton(2,3) offset in "
+                 "[-0.5, 0.5] px, averaged in linear HDR before bloom and tone mapping (a box filter; 1..4096; "
+                 "replaces --frames)");
 
   CLI::App* ibl = app.add_subcommand("ibl", "bake the IBL maps of an environment and write them for inspection");
   ibl->add_option("--env", options.environmentPath, "equirectangular .hdr (none: the procedural sky)");
@@ -190,6 +198,15 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   if (!std::isfinite(options.settings.bloomStrength) || options.settings.bloomStrength < 0.0f ||
       options.settings.bloomStrength > 1.0f) {
     return fail("--bloom: expected a strength from 0 to 1");
+  }
+  if (!renderer::parseAntiAliasing(antiAliasing, options.settings.antiAliasing)) {
+    return fail("--aa " + antiAliasing + ": expected none or fxaa");
+  }
+  if (app.count("--supersample") > 0) {
+    if (options.supersample < 1 || options.supersample > 4096) return fail("--supersample: expected 1..4096 frames");
+    if (!options.headless) return fail("--supersample renders headless stills: add --headless");
+    if (app.count("--frames") > 0) return fail("--supersample N renders N frames: drop --frames");
+    if (options.overlay || !options.capturePath.empty()) return fail("--supersample does not combine with --overlay or --capture");
   }
   if (options.sampleViewer) {
     if (options.sun) return fail("--sample-viewer turns the sun off: drop --sun " + sun);

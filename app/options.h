@@ -29,6 +29,7 @@ struct Options {
   bool validation = false;
   bool vsync = true;
   bool overlay = false;
+  std::uint32_t supersample = 0;  // --supersample N: N jittered frames accumulated (0: off)
   std::uint32_t extraLights = 0;
   std::uint32_t lightSeed = 1;
   std::optional<renderer::SunSettings> sun;  // nullopt: from the scene or the default

@@ -75,10 +75,14 @@ int runHeadless(gpu::GpuContext& context, const Options& options) {
     log::error("{}", prepared.error().message);
     return 1;
   }
-  const std::uint32_t frames = options.frames ? options.frames : 4;
+  const std::uint32_t frames = options.supersample ? options.supersample : options.frames ? options.frames : 4;
+  // --supersample: N jittered frames accumulated (cli.cpp rules out --overlay and --capture with it);
   // --overlay and --capture (app/window/headless_frames.h); plain HeadlessSession::render() otherwise.
-  auto rendered = renderHeadlessFrames(context, *prepared->session, *prepared->scene, options, prepared->camera,
-                                       prepared->settings, frames);
+  auto rendered = options.supersample
+                      ? Result<output::ReadbackImage>(prepared->session->renderSupersampled(frames, prepared->camera,
+                                                                                            prepared->settings))
+                      : renderHeadlessFrames(context, *prepared->session, *prepared->scene, options, prepared->camera,
+                                             prepared->settings, frames);
   if (!rendered) {
     log::error("{}", rendered.error().message);
     return 1;

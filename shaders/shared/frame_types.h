@@ -57,8 +57,13 @@ struct FrameUniforms {
   uint debugView;
   uint tonemapper;
   uint flags;
+  // This frame's sub-pixel jitter (RenderSettings::jitterPixels): xy pixels, zw the NDC offset added to
+  // projection and viewProjection (2 * pixels / extent). The jittered matrices above are what every pass
+  // rasterizes and reconstructs with; the unjittered one is for what must not jitter (motion vectors, TAA).
+  vec4 jitter;
+  mat4 unjitteredViewProjection;
 };
-SHARED_CHECK(FrameUniforms, 64 * 8 + 16 * 7 + 16);
+SHARED_CHECK(FrameUniforms, 64 * 8 + 16 * 7 + 16 + 16 + 64);
 SHARED_OFFSET(FrameUniforms, cascadeSplits, 512);
 SHARED_OFFSET(FrameUniforms, lightCount, 624);
 

@@ -35,6 +35,25 @@ ReadbackImage HeadlessSession::render(std::uint32_t frames,
                                       const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
                                       const renderer::RenderSettings& settings,
                                       const std::function<void(std::uint32_t)>& beforeFrame) {
+  return render(frames, cameraAt, [&](std::uint32_t) { return settings; }, beforeFrame);
+}
+
+ReadbackImage HeadlessSession::renderSupersampled(std::uint32_t samples, const renderer::CameraState& camera,
+                                                  const renderer::RenderSettings& settings) {
+  return render(
+      samples, [&](std::uint32_t) { return camera; },
+      [&](std::uint32_t index) {
+        renderer::RenderSettings jittered = settings;
+        jittered.jitterPixels = renderer::haltonJitter(index);
+        jittered.accumulationFrame = static_cast<std::int32_t>(index);
+        return jittered;
+      });
+}
+
+ReadbackImage HeadlessSession::render(std::uint32_t frames,
+                                      const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
+                                      const std::function<renderer::RenderSettings(std::uint32_t)>& settingsAt,
+                                      const std::function<void(std::uint32_t)>& beforeFrame) {
   for (std::uint32_t index = 0; index < frames; ++index) {
     const auto start = std::chrono::steady_clock::now();
     frame::FrameRing::Frame frame = ring_.begin();
@@ -46,6 +65,7 @@ ReadbackImage HeadlessSession::render(std::uint32_t frames,
     frame::RenderGraph graph;
     graph.setLabelFunctions(context_.beginLabelFunction(), context_.endLabelFunction());
     const passes::TargetImage output = target_.import(graph);
+    const renderer::RenderSettings settings = settingsAt(index);
     renderer_->buildFrame(graph, output, cameraAt(index), settings, frame.slot);
     target_.addReadback(graph, index + 1 == frames);
     graph.compile();

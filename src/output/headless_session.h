@@ -35,9 +35,18 @@ class HeadlessSession {
   ReadbackImage render(std::uint32_t frames, const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
                        const renderer::RenderSettings& settings,
                        const std::function<void(std::uint32_t)>& beforeFrame = nullptr);
+  // As above with the settings chosen per frame.
+  ReadbackImage render(std::uint32_t frames, const std::function<renderer::CameraState(std::uint32_t)>& cameraAt,
+                       const std::function<renderer::RenderSettings(std::uint32_t)>& settingsAt,
+                       const std::function<void(std::uint32_t)>& beforeFrame = nullptr);
   ReadbackImage render(std::uint32_t frames, const renderer::CameraState& camera, const renderer::RenderSettings& settings) {
     return render(frames, [&](std::uint32_t) { return camera; }, settings);
   }
+  // Supersampling (`--supersample`): `samples` frames of the still view, frame k jittered by
+  // renderer::haltonJitter(k) and accumulated (RenderSettings::accumulationFrame = k); the last frame's
+  // pixels are the `samples`-sample image, box-filtered over each pixel.
+  ReadbackImage renderSupersampled(std::uint32_t samples, const renderer::CameraState& camera,
+                                   const renderer::RenderSettings& settings);
   // Recreates targets at a new size (waits for the GPU).
   Status resize(VkExtent2D extent);
 

@@ -24,6 +24,14 @@ glm::mat4 reverseZPerspective(float yfov, float aspect, float znear, float zfar)
   return projection;
 }
 
+glm::mat4 jitteredProjection(const glm::mat4& projection, glm::vec2 ndcOffset) {
+  glm::mat4 jittered = projection;
+  // x_clip += offset * w_clip with w_clip = -z_view: the z column gains -offset.
+  jittered[2][0] -= ndcOffset.x;
+  jittered[2][1] -= ndcOffset.y;
+  return jittered;
+}
+
 glm::mat4 CameraState::view() const { return glm::lookAt(eye, target, up); }
 
 glm::mat4 CameraState::projection(float aspect) const { return reverseZPerspective(yfov, aspect, znear, zfar); }

@@ -27,6 +27,10 @@ struct CameraState {
 // Reverse-Z perspective; zfar == 0 gives an infinite far plane.
 glm::mat4 reverseZPerspective(float yfov, float aspect, float znear, float zfar);
 
+// `projection` with its image moved by `ndcOffset` (NDC units, x right, y down in Vulkan clip space):
+// x_ndc' = x_ndc + ndcOffset.x, for perspective projections (w_clip = -z_view). A zero offset returns it.
+glm::mat4 jitteredProjection(const glm::mat4& projection, glm::vec2 ndcOffset);
+
 // The Sample Viewer's automatic framing: target = bounds centre, eye = target + (0,0,1) * radius / sin(yfov/2),
 // near/far around the bounding sphere.
 CameraState frameBounds(const scene::Bounds& bounds, float yfov);

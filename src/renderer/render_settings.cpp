@@ -57,4 +57,34 @@ std::string allTonemapperNames() { return joined(kTonemapperNames); }
 
 const char* gbufferPathName(GBufferPath path) { return path == GBufferPath::Visibility ? "visibility" : "raster"; }
 
+namespace {
+float radicalInverse(std::uint32_t index, std::uint32_t base) {
+  float result = 0.0f;
+  float digitWeight = 1.0f / static_cast<float>(base);
+  while (index > 0) {
+    result += static_cast<float>(index % base) * digitWeight;
+    index /= base;
+    digitWeight /= static_cast<float>(base);
+  }
+  return result;
+}
+}  // namespace
+
+glm::vec2 haltonJitter(std::uint32_t index) {
+  return {radicalInverse(index + 1, 2) - 0.5f, radicalInverse(index + 1, 3) - 0.5f};
+}
+
+const char* antiAliasingName(AntiAliasing mode) { return mode == AntiAliasing::Fxaa ? "fxaa" : "none"; }
+
+bool parseAntiAliasing(const std::string& name, AntiAliasing& mode) {
+  if (name == "none") {
+    mode = AntiAliasing::None;
+  } else if (name == "fxaa") {
+    mode = AntiAliasing::Fxaa;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace salamander::renderer

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "shared/frame_types.h"
@@ -14,6 +15,8 @@ enum class LightingPath : std::uint8_t { Fragment, Compute };
 // How the G-buffer is filled: rasterized (depth prepass + gbuffer, the seed's design) or through the
 // visibility buffer (ids rasterized, materials resolved in compute: passes/visibility).
 enum class GBufferPath : std::uint8_t { Raster, Visibility };
+// Post-process anti-aliasing on the final HDR image (passes/fxaa). TAA (issue 16) will become the default.
+enum class AntiAliasing : std::uint8_t { None, Fxaa };
 
 struct SunSettings {
   bool enabled = true;
@@ -51,7 +54,22 @@ struct RenderSettings {
   // Bloom (passes/bloom): hdr = mix(hdr, bloom, strength), clamped to [0, 1]. 0 (the default, so headless
   // renders, tests and references stay as they were) adds no pass; the window starts at kWindowBloomStrength.
   float bloomStrength = 0.0f;
+  // Sub-pixel projection jitter of this frame, in pixels: the whole image moves by this offset (x right,
+  // y down). (0, 0), the default, is the unjittered image exactly. Culling and cascade fitting never jitter
+  // (FrameUniforms::unjitteredViewProjection). See haltonJitter() for the sequence supersampling uses.
+  glm::vec2 jitterPixels{0.0f};
+  // Supersampling (passes/accumulate): frame k of a static view writes accumulation = (k == 0 ? hdr :
+  // accumulation + hdr) and hdr = accumulation / (k + 1), before bloom and tone mapping. -1 (the default):
+  // no accumulation pass.
+  std::int32_t accumulationFrame = -1;
+  AntiAliasing antiAliasing = AntiAliasing::None;
 };
+
+// The Halton(2, 3) jitter of phase `index` (0, 1, ...: the sequence's points 1, 2, ...), minus 0.5: offsets
+// in [-0.5, 0.5) pixels, so that N phases box-filter the pixel.
+glm::vec2 haltonJitter(std::uint32_t index);
+const char* antiAliasingName(AntiAliasing mode);  // "none" or "fxaa"
+bool parseAntiAliasing(const std::string& name, AntiAliasing& mode);
 
 // The bloom strength the interactive window starts with unless --bloom is given.
 inline constexpr float kWindowBloomStrength = 0.04f;

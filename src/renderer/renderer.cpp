@@ -131,6 +131,12 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto bloom = passes::BloomPass::create(context_);
   if (!bloom) return bloom.error();
   bloomPass_ = std::move(bloom).value();
+  auto accumulate = passes::AccumulatePass::create(context_);
+  if (!accumulate) return accumulate.error();
+  accumulatePass_ = std::move(accumulate).value();
+  auto fxaa = passes::FxaaPass::create(context_, layouts);
+  if (!fxaa) return fxaa.error();
+  fxaaPass_ = std::move(fxaa).value();
   if (!context_.capabilities().visibilityBuffer) {
     log::info("visibility path unavailable: the device lacks geometryShader, storage image extended formats or "
               "storage support for a G-buffer format; the G-buffer is rasterized");
@@ -149,6 +155,8 @@ Status Renderer::resize(VkExtent2D extent) {
   targets_ = std::move(targets).value();
   shadowCache_.invalidate();
   bloomPass_.releaseLevels();  // reallocated for the new extent by the next frame with bloom on
+  accumulatePass_.release();   // likewise by the next accumulating frame (which must restart at frame 0)
+  fxaaPass_.release();
   // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
   frame::RenderGraph scratch;
   targets_.importInto(scratch, frameTargets_);
@@ -202,7 +210,11 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
   shared::FrameUniforms& u = uniforms_;
   u.view = camera.view();
-  u.projection = camera.projection(aspect);
+  const glm::mat4 unjittered = camera.projection(aspect);
+  u.unjitteredViewProjection = unjittered * u.view;
+  const glm::vec2 jitterNdc = 2.0f * settings.jitterPixels / glm::vec2(static_cast<float>(extent.width), static_cast<float>(extent.height));
+  u.jitter = glm::vec4(settings.jitterPixels, jitterNdc);
+  u.projection = settings.jitterPixels == glm::vec2(0.0f) ? unjittered : jitteredProjection(unjittered, jitterNdc);
   u.viewProjection = u.projection * u.view;
   u.inverseViewProjection = glm::inverse(u.viewProjection);
 
@@ -257,7 +269,7 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
 void Renderer::collectDraws(const CameraState& camera) {
   passFrame_.opaqueDraws.clear();
   passFrame_.blendDraws.clear();
-  const Frustum frustum = frustumFrom(uniforms_.viewProjection, camera.zfar <= 0.0f);
+  const Frustum frustum = frustumFrom(uniforms_.unjitteredViewProjection, camera.zfar <= 0.0f);
   auto distanceSquared = [&](const upload::GpuDraw* draw) {
     const glm::vec3 offset = draw->worldBounds.center() - camera.eye;
     return glm::dot(offset, offset);
@@ -335,24 +347,44 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   // fills the view (the default scene, docs/PERF.md run 7).
   if (settings.lighting != LightingPath::Compute) skyboxPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
+  // Supersampling: the mean of the jittered frames so far replaces the HDR image, before bloom.
+  if (settings.accumulationFrame >= 0) {
+    if (Status accumulated = accumulatePass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent,
+                                                   static_cast<std::uint32_t>(settings.accumulationFrame));
+        !accumulated) {
+      log::warn("accumulation skipped: {}", accumulated.error().message);
+    }
+  }
   // Bloom on the final HDR image only (debug views show their buffers untouched); nothing at strength 0.
   const float bloomStrength = settings.debugView == shared::kViewFinal ? settings.bloomStrength : 0.0f;
   if (Status bloom = bloomPass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent, bloomStrength); !bloom) {
     log::warn("bloom skipped: {}", bloom.error().message);
   }
   // Tone mapping follows the lighting path: compute with compute lighting (where the output allows it).
-  tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute);
+  // FXAA on the final image only, after bloom; the tone map reads its output instead of the HDR image.
+  passes::TargetImage tonemapInput = frameTargets_.hdr;
+  if (settings.antiAliasing == AntiAliasing::Fxaa && settings.debugView == shared::kViewFinal) {
+    auto antialiased = fxaaPass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent, passFrame_);
+    if (antialiased) {
+      tonemapInput = *antialiased;
+    } else {
+      log::warn("fxaa skipped: {}", antialiased.error().message);
+    }
+  }
+  tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute, tonemapInput);
 }
 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {
   targets_.rememberStates(graph, frameTargets_);
   bloomPass_.finishFrame(graph);
+  accumulatePass_.finishFrame(graph);
+  fxaaPass_.finishFrame(graph);
   if (skinningPass_) skinningPass_->finishFrame(graph);
   if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
 }
 
 VkDeviceSize Renderer::renderTargetBytes() const {
-  return targets_.bytes() + bloomPass_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0);
+  return targets_.bytes() + bloomPass_.bytes() + accumulatePass_.bytes() + fxaaPass_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0);
 }
 
 }  // namespace salamander::renderer

@@ -1,7 +1,8 @@
 // 3 FRAME: assembles one frame. Owns the passes, the render targets, and the per-frame-in-flight uniform
 // and light buffers; decides which passes run, in what order, with what inputs:
 //   shadow cascades -> depth prepass -> gbuffer -> lighting (fragment or compute) -> skybox ->
-//   forward blend -> bloom (strength > 0) -> tonemap -> (caller: readback or present)
+//   forward blend -> accumulate (supersampling) -> bloom (strength > 0) -> fxaa (--aa fxaa) -> tonemap ->
+//   (caller: readback or present)
 // or, with the visibility path (RenderSettings::gbuffer), visibility + material classification and
 // resolve (passes/visibility) in place of the depth prepass and gbuffer.
 // It declares passes into a RenderGraph; it records no barrier itself.
@@ -25,7 +26,9 @@
 #include "passes/shadow/shadow_pass.h"
 #include "passes/skinning/skinning_pass.h"
 #include "passes/skybox/skybox_pass.h"
+#include "passes/accumulate/accumulate_pass.h"
 #include "passes/bloom/bloom_pass.h"
+#include "passes/fxaa/fxaa_pass.h"
 #include "passes/tonemap/tonemap_pass.h"
 #include "passes/visibility/visibility_pass.h"
 #include "renderer/camera.h"
@@ -110,7 +113,9 @@ class Renderer {
   passes::LightingPass lightingPass_;
   passes::SkyboxPass skyboxPass_;
   passes::ForwardBlendPass forwardPass_;
+  passes::AccumulatePass accumulatePass_;
   passes::BloomPass bloomPass_;
+  passes::FxaaPass fxaaPass_;
   std::optional<passes::SkinningPass> skinningPass_;  // only for a scene with skinned or morphed instances
   passes::TonemapPass tonemapPass_;
   std::optional<passes::VisibilityPass> visibilityPass_;

@@ -35,7 +35,8 @@ float cullingRadius(LightData light) {
 
 // The tile's view-space sub-frustum. The projection is reverse-Z perspective without skew
 // (renderer/camera.h), so view distance d = -z_view = P[3][2] / (depth + P[2][2]) and a pixel at NDC
-// (x, y) sees the points with x_view = d * x / P[0][0], y_view = d * y / P[1][1].
+// (x, y) sees the points with x_view = d * x / P[0][0], y_view = d * y / P[1][1]; a jittered projection
+// adds frame.jitter.zw to the NDC, which is taken off first.
 struct TileFrustum {
   vec2 slopeMinimum;  // x_view / d and y_view / d at the tile's edges
   vec2 slopeMaximum;
@@ -48,8 +49,8 @@ struct TileFrustum {
 TileFrustum tileFrustum(uvec2 tile, float depthMinimum, float depthMaximum) {
   vec2 pixelMinimum = vec2(tile * kLightTileSize);
   vec2 pixelMaximum = min(pixelMinimum + float(kLightTileSize), frame.viewport.xy);
-  vec2 ndcMinimum = pixelMinimum * frame.viewport.zw * 2.0 - 1.0;
-  vec2 ndcMaximum = pixelMaximum * frame.viewport.zw * 2.0 - 1.0;
+  vec2 ndcMinimum = pixelMinimum * frame.viewport.zw * 2.0 - 1.0 - frame.jitter.zw;
+  vec2 ndcMaximum = pixelMaximum * frame.viewport.zw * 2.0 - 1.0 - frame.jitter.zw;
   vec2 focal = vec2(frame.projection[0][0], frame.projection[1][1]);
   // Vulkan's y points down (P[1][1] < 0): order the slopes rather than assume a sign.
   vec2 slopeA = ndcMinimum / focal;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/check.h"
 #include "gpu/upload.h"
 #include "passes/common/recording.h"
 
@@ -18,7 +19,7 @@ Result<TonemapPass> TonemapPass::create(gpu::GpuContext& context, const SharedLa
                                                .maxLod = 0.0f,
                                                .name = "tonemap sampler"});
   pass.table_ = gpu::DescriptorTable(context, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
-                                     1, "tonemap input");
+                                     framesInFlight, "tonemap input");
   pass.layout_ = gpu::createPipelineLayout(context, {layouts.frame, pass.table_.layout()}, 0, "tonemap layout");
   auto pipeline = gpu::createGraphicsPipeline(context, {.name = "tonemap",
                                                         .vertexShader = "fullscreen.vert",
@@ -43,28 +44,27 @@ Result<TonemapPass> TonemapPass::create(gpu::GpuContext& context, const SharedLa
   pass.computePipeline_ = std::move(computePipeline).value();
   pass.computeSets_.assign(framesInFlight, VK_NULL_HANDLE);
   pass.computeSetOutputs_.assign(framesInFlight, VK_NULL_HANDLE);
+  pass.computeSetInputs_.assign(framesInFlight, VK_NULL_HANDLE);
+  pass.sets_.assign(framesInFlight, VK_NULL_HANDLE);
+  pass.setInputs_.assign(framesInFlight, VK_NULL_HANDLE);
   return pass;
 }
 
-void TonemapPass::bindTargets(const FrameTargets& targets) {
-  hdrView_ = targets.hdr.view;
-  std::fill(computeSetOutputs_.begin(), computeSetOutputs_.end(), VK_NULL_HANDLE);  // rewritten on next use
-  const std::vector<gpu::DescriptorWrite> writes = {
-      gpu::imageWrite(0, targets.hdr.view, sampler_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)};
-  if (set_ == VK_NULL_HANDLE) {
-    set_ = table_.allocate(writes, "tonemap input set");
-  } else {
-    table_.update(set_, writes);
-  }
+void TonemapPass::bindTargets(const FrameTargets& /*targets*/) {
+  // Views of recreated targets may reuse old handles: forget every set's views, rewritten on next use.
+  std::fill(computeSetOutputs_.begin(), computeSetOutputs_.end(), VK_NULL_HANDLE);
+  std::fill(computeSetInputs_.begin(), computeSetInputs_.end(), VK_NULL_HANDLE);
+  std::fill(setInputs_.begin(), setInputs_.end(), VK_NULL_HANDLE);
 }
 
 void TonemapPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame,
-                        bool preferCompute) {
-  if (preferCompute && targets.output.storageView != VK_NULL_HANDLE && frame.slot < computeSets_.size()) {
+                        bool preferCompute, const TargetImage& input) {
+  SALAMANDER_CHECK(frame.slot < sets_.size(), "tonemap: frame slot out of range");
+  if (preferCompute && targets.output.storageView != VK_NULL_HANDLE) {
     const VkImageView output = targets.output.storageView;
-    if (computeSetOutputs_[frame.slot] != output) {
+    if (computeSetOutputs_[frame.slot] != output || computeSetInputs_[frame.slot] != input.view) {
       const std::vector<gpu::DescriptorWrite> writes = {
-          gpu::imageWrite(0, hdrView_, sampler_.get(), frame::accessState(frame::Use::SampledCompute).layout),
+          gpu::imageWrite(0, input.view, sampler_.get(), frame::accessState(frame::Use::SampledCompute).layout),
           gpu::imageWrite(1, output, VK_NULL_HANDLE, frame::accessState(frame::Use::StorageWriteCompute).layout)};
       if (computeSets_[frame.slot] == VK_NULL_HANDLE) {
         computeSets_[frame.slot] = computeTable_.allocate(writes, "tonemap compute set " + std::to_string(frame.slot));
@@ -72,10 +72,11 @@ void TonemapPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, 
         computeTable_.update(computeSets_[frame.slot], writes);
       }
       computeSetOutputs_[frame.slot] = output;
+      computeSetInputs_[frame.slot] = input.view;
     }
     const VkDescriptorSet set = computeSets_[frame.slot];
     graph.addPass("tonemap",
-                  {{targets.hdr.handle, frame::Use::SampledCompute},
+                  {{input.handle, frame::Use::SampledCompute},
                    {targets.output.handle, frame::Use::StorageWriteCompute}},
                   {}, [this, &targets, &frame, set](VkCommandBuffer commandBuffer) {
                     vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, computePipeline_.get());
@@ -86,14 +87,25 @@ void TonemapPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, 
                   });
     return;
   }
+  if (setInputs_[frame.slot] != input.view) {
+    const std::vector<gpu::DescriptorWrite> writes = {
+        gpu::imageWrite(0, input.view, sampler_.get(), frame::accessState(frame::Use::SampledFragment).layout)};
+    if (sets_[frame.slot] == VK_NULL_HANDLE) {
+      sets_[frame.slot] = table_.allocate(writes, "tonemap input set " + std::to_string(frame.slot));
+    } else {
+      table_.update(sets_[frame.slot], writes);
+    }
+    setInputs_[frame.slot] = input.view;
+  }
+  const VkDescriptorSet set = sets_[frame.slot];
   graph.addPass("tonemap",
-                {{targets.hdr.handle, frame::Use::SampledFragment},
+                {{input.handle, frame::Use::SampledFragment},
                  {targets.output.handle, frame::Use::ColorAttachmentWrite}},
-                {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
+                {}, [this, &targets, &frame, set](VkCommandBuffer commandBuffer) {
                   beginRendering(commandBuffer, targets.extent, {{.view = targets.output.view, .discardPrevious = true}},
                                  std::nullopt);
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-                  const VkDescriptorSet sets[2] = {frame.frameSet, set_};
+                  const VkDescriptorSet sets[2] = {frame.frameSet, set};
                   vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 2, sets, 0,
                                           nullptr);
                   vkCmdDraw(commandBuffer, 3, 1, 0, 0);

@@ -19,22 +19,27 @@ class TonemapPass {
  public:
   static Result<TonemapPass> create(gpu::GpuContext& context, const SharedLayouts& layouts, VkFormat outputFormat,
                                     std::uint32_t framesInFlight);
+  // Forgets the sets' views (targets recreated, no frame in flight): every slot's sets are rewritten on use.
   void bindTargets(const FrameTargets& targets);
+  // Tone maps `input` (targets.hdr, or the anti-aliased copy of it: passes/fxaa) into targets.output.
   // `preferCompute`: the compute path where targets.output has a storage view (else the fragment path).
-  // Rewrites this slot's compute set when the output view changed (the slot's last frame has completed).
-  void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame, bool preferCompute);
+  // Rewrites this slot's set when its input or output view changed (the slot's last frame has completed).
+  void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame, bool preferCompute,
+             const TargetImage& input);
 
  private:
   gpu::UniqueSampler sampler_;
   gpu::DescriptorTable table_;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  // The fragment path: per frame slot a set of the input, and the input view it holds.
+  std::vector<VkDescriptorSet> sets_;
+  std::vector<VkImageView> setInputs_;
   gpu::UniquePipelineLayout layout_;
   gpu::UniquePipeline pipeline_;
   // The compute path: per frame slot a set of (hdr, output storage view).
   gpu::DescriptorTable computeTable_;
   std::vector<VkDescriptorSet> computeSets_;
   std::vector<VkImageView> computeSetOutputs_;  // the output view each slot's set holds
-  VkImageView hdrView_ = VK_NULL_HANDLE;
+  std::vector<VkImageView> computeSetInputs_;   // and its input view
   gpu::UniquePipelineLayout computeLayout_;
   gpu::UniquePipeline computePipeline_;
 };
