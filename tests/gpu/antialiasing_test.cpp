@@ -7,7 +7,9 @@
 //    the 128-sample image, PSNR rises strictly over 1, 4, 16 and 64 samples;
 //  - FXAA (passes/fxaa) is closer to the 128-sample reference than no anti-aliasing (PSNR over the whole
 //    image, linear output), and leaves flat regions unchanged;
-//  - synchronization validation over FXAA and supersampling, through a resize.
+//  - both G-buffer paths agree on a jittered frame;
+//  - synchronization validation over FXAA and supersampling (both lighting and G-buffer paths), through a
+//    resize.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -236,6 +238,33 @@ TEST_F(AntiAliasingTest, FxaaLeavesFlatRegionsUnchanged) {
   }
 }
 
+// The visibility path rebuilds each pixel's triangle with the (jittered) viewProjection: a jittered frame
+// must match the rasterized G-buffer's as the unjittered ones do (GBufferPathsTest: < 1/255 mean).
+TEST_F(AntiAliasingTest, BothGBufferPathsAgreeOnAJitteredFrame) {
+  const scene::CpuScene scene = scene::makeDefaultScene();
+  TestRender render = prepareRender(context(), scene, testSky(), {128, 72});
+  ASSERT_TRUE(render.session);
+  if (!render.session->renderer().visibilityAvailable()) GTEST_SKIP() << "no visibility path on this device";
+  const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+  renderer::RenderSettings settings;
+  settings.jitterPixels = {0.37f, -0.29f};
+  settings.gbuffer = renderer::GBufferPath::Raster;
+  const output::ReadbackImage raster = render.session->render(2, camera, settings);
+  settings.gbuffer = renderer::GBufferPath::Visibility;
+  const output::ReadbackImage visibility = render.session->render(2, camera, settings);
+  ASSERT_EQ(render.session->renderer().gbufferPath(), renderer::GBufferPath::Visibility);
+  renderer::RenderSettings unjittered = settings;
+  unjittered.jitterPixels = {0.0f, 0.0f};
+  EXPECT_FALSE(sameBytes(render.session->render(2, camera, unjittered), visibility)) << "the jitter did nothing";
+  double difference = 0.0;
+  for (std::size_t index = 0; index < raster.rgbaFloat.size(); ++index) {
+    if (index % 4 != 3) difference += std::abs(double(raster.rgbaFloat[index]) - visibility.rgbaFloat[index]);
+  }
+  const double mean = difference / (3.0 * raster.width * raster.height);
+  std::printf("jittered frame, raster vs visibility G-buffer: mean difference %.5f\n", mean);
+  EXPECT_LT(mean, 1.0 / 255.0);
+}
+
 class AntiAliasingSynchronizationTest : public GpuTest {
  protected:
   gpu::ContextOptions contextOptions() const override {
@@ -255,10 +284,13 @@ TEST_F(AntiAliasingSynchronizationTest, FxaaAndSupersamplingThroughAResize) {
   renderer::RenderSettings both = fxaa;
   both.bloomStrength = 0.05f;
   for (const renderer::LightingPath lighting : {renderer::LightingPath::Compute, renderer::LightingPath::Fragment}) {
-    fxaa.lighting = lighting;
-    both.lighting = lighting;
-    (void)render.session->render(3, camera, fxaa);
-    (void)render.session->renderSupersampled(4, camera, both);
+    for (const renderer::GBufferPath gbuffer : {renderer::GBufferPath::Raster, renderer::GBufferPath::Visibility}) {
+      fxaa.lighting = lighting;
+      both.lighting = lighting;
+      both.gbuffer = gbuffer;
+      (void)render.session->render(3, camera, fxaa);
+      (void)render.session->renderSupersampled(4, camera, both);
+    }
   }
   ASSERT_TRUE(render.session->resize({61, 37}).ok());
   (void)render.session->renderSupersampled(3, camera, both);

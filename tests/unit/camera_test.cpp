@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "renderer/camera.h"
+#include "renderer/render_settings.h"
 
 namespace salamander::renderer {
 namespace {
@@ -173,6 +174,43 @@ TEST(CameraTest, RejectsMalformedCamerasWithAReason) {
     EXPECT_NE(camera.error().message.find(item.mentions), std::string::npos)
         << item.text << " -> " << camera.error().message;
   }
+}
+
+// Jitter (issue 16): the projection's image moves by the NDC offset at every depth, depth unchanged.
+TEST(CameraTest, JitteredProjectionMovesTheImageByTheOffset) {
+  const glm::mat4 projection = reverseZPerspective(0.8f, 16.0f / 9.0f, 0.1f, 0.0f);
+  const glm::vec2 offset{0.01f, -0.02f};
+  const glm::mat4 jittered = jitteredProjection(projection, offset);
+  for (const glm::vec3 point : {glm::vec3(0.3f, -0.2f, -1.0f), glm::vec3(-2.0f, 1.0f, -40.0f)}) {
+    const glm::vec4 a = projection * glm::vec4(point, 1.0f);
+    const glm::vec4 b = jittered * glm::vec4(point, 1.0f);
+    EXPECT_NEAR(b.x / b.w - a.x / a.w, offset.x, 1e-6f);
+    EXPECT_NEAR(b.y / b.w - a.y / a.w, offset.y, 1e-6f);
+    EXPECT_FLOAT_EQ(b.z / b.w, a.z / a.w);
+  }
+  EXPECT_EQ(jitteredProjection(projection, glm::vec2(0.0f)), projection);
+}
+
+// Halton(2, 3) from its point 1, minus 0.5: (0, -1/6), (-1/4, 1/6), (1/4, -7/18), ...; all in [-0.5, 0.5),
+// and the first 64 average to the pixel centre within 1/64.
+TEST(CameraTest, HaltonJitterIsTheHaltonSequenceCentred) {
+  EXPECT_FLOAT_EQ(haltonJitter(0).x, 0.0f);
+  EXPECT_FLOAT_EQ(haltonJitter(0).y, 1.0f / 3.0f - 0.5f);
+  EXPECT_FLOAT_EQ(haltonJitter(1).x, -0.25f);
+  EXPECT_FLOAT_EQ(haltonJitter(1).y, 2.0f / 3.0f - 0.5f);
+  EXPECT_FLOAT_EQ(haltonJitter(2).x, 0.25f);
+  EXPECT_FLOAT_EQ(haltonJitter(2).y, 1.0f / 9.0f - 0.5f);
+  glm::vec2 sum{0.0f};
+  for (std::uint32_t index = 0; index < 64; ++index) {
+    const glm::vec2 jitter = haltonJitter(index);
+    EXPECT_GE(jitter.x, -0.5f);
+    EXPECT_LT(jitter.x, 0.5f);
+    EXPECT_GE(jitter.y, -0.5f);
+    EXPECT_LT(jitter.y, 0.5f);
+    sum += jitter;
+  }
+  EXPECT_LT(std::abs(sum.x / 64.0f), 1.0f / 64.0f);
+  EXPECT_LT(std::abs(sum.y / 64.0f), 1.0f / 64.0f);
 }
 
 }  // namespace
