@@ -102,8 +102,8 @@ const std::vector<AssetCase>& assetCases() {
       // gltfpack's EXT_meshopt_compression + KHR_mesh_quantization copies (compression_render_test.cpp
       // compares them with the originals).
       {"compression/DamagedHelmet-meshopt.glb"},
-      // One warning: its skin is not applied yet (issue 14); it renders its rest pose.
-      {"compression/CesiumMan-meshopt.glb", Framing::Bounds, {}, 0.05f, {96, 72}, 1},
+      // Skinned: posed at its rest pose (time 0) by the skinning pass.
+      {"compression/CesiumMan-meshopt.glb", Framing::Bounds, {}, 0.05f, {96, 72}, 0},
   };
   return cases;
 }

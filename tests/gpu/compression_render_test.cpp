@@ -57,7 +57,7 @@ TEST_P(CompressionRenderTest, RendersAsTheOriginal) {
   ASSERT_TRUE(compressed.ok()) << compressed.error().message;
   auto original = scene::loadGltf(originalPath);
   ASSERT_TRUE(original.ok()) << original.error().message;
-  // The compression adds no warning (CesiumMan has one either way: its skin is not applied yet, issue 14).
+  // The compression adds no warning.
   EXPECT_EQ(compressed->warnings.size(), original->warnings.size())
       << (compressed->warnings.empty() ? "" : compressed->warnings.front());
   EXPECT_EQ(compressed->triangleCount(), original->triangleCount());
