@@ -51,6 +51,8 @@ Examples:
   salamander                                   the built-in default scene (window, or headless without a display)
   salamander DamagedHelmet.glb --env venice_sunset_1k.hdr
   salamander Sponza.gltf --headless --size 1920x1080 --frames 8 --out sponza.png --stats sponza.json
+  salamander Sponza.gltf --headless --ao on --ao-radius 0.5 --exposure auto --frames 120 --out sponza-ao.png
+  salamander Sponza.gltf --headless --ao on --view ssao --out sponza-ssao.png
   salamander model.glb --headless --camera "eye=0,1,3;target=0,0,0;fov=45" --tonemap none --sun off
   salamander InterpolationTest.glb --headless --animation all --time 0.9 --out pose.png
   salamander --view normal --headless --out normals.png
@@ -82,6 +84,8 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   std::string lighting = "compute";
   std::string gbuffer = "visibility";
   std::string shadowCache = "on";
+  std::string ambientOcclusion = "off";
+  std::string exposure = "0";
 
   auto addCommon = [&](CLI::App& command) {
     command.add_option("scene", options.scenePath, "glTF 2.0 scene (.gltf or .glb); none: the built-in default scene");
@@ -99,11 +103,22 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("--gpu", options.gpuName, "prefer the Vulkan device whose name contains this text");
     command.add_option("--view", view, "debug view: " + renderer::allDebugViewNames());
     command.add_option("--tonemap", tonemap, "tone mapper: " + renderer::allTonemapperNames());
-    command.add_option("--exposure", options.settings.exposureEv, "exposure compensation in EV (output *= 2^EV)")
+    command.add_option("--exposure", exposure,
+                       "auto (a luminance histogram adapts the exposure to middle grey on the GPU) or a fixed EV "
+                       "(output *= 2^EV); default auto in the window, 0 headless and bench")
         ->each([&](const std::string&) { options.exposureGiven = true; });
+    command.add_option("--exposure-compensation", options.settings.exposureEv,
+                       "with --exposure auto: EV added to the automatic exposure (default 0)");
     command.add_option("--bloom", options.settings.bloomStrength,
                        "bloom strength 0..1: hdr = mix(hdr, bloom, STRENGTH); 0 turns it off (default 0 headless and "
                        "bench, 0.04 in the window)");
+    command.add_option("--ao", ambientOcclusion,
+                       "screen-space ambient occlusion (GTAO) of the indirect light: on or off (default on in the "
+                       "window, off headless, bench and with --sample-viewer)");
+    command.add_option("--ao-radius", options.settings.ambientOcclusionRadius,
+                       "ambient occlusion search radius in metres (default 1)");
+    command.add_option("--ao-strength", options.settings.ambientOcclusionStrength,
+                       "ambient occlusion strength: factor = visibility^F (default 1, the physical visibility)");
     command.add_option("--sun", sun, "\"azimuth,elevation,lux[,r,g,b]\" in degrees, lux and linear colour, or off");
     command.add_option("--env-rotation", options.settings.environmentRotationDegrees,
                        "environment rotation in degrees about +Y, the Khronos Sample Viewer's convention (default 90)");
@@ -194,6 +209,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   if (options.sampleViewer) {
     if (options.sun) return fail("--sample-viewer turns the sun off: drop --sun " + sun);
     if (options.settings.bloomStrength > 0.0f) return fail("--sample-viewer has no bloom: drop --bloom");
+    if (ambientOcclusion == "on") return fail("--sample-viewer has no ambient occlusion: drop --ao on");
     options.sunOff = true;
     options.settings.gammaOutput = true;
     options.settings.sampleViewerBackground = true;
@@ -204,6 +220,34 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   // the interactive window starts with a little.
   if (!given("--bloom") && !options.headless && !options.sampleViewer && options.command == Command::Render) {
     options.settings.bloomStrength = renderer::kWindowBloomStrength;
+  }
+  // Ambient occlusion and automatic exposure likewise: off in headless and bench output unless asked for
+  // (fidelity tests and references stay as they were), on in the window; never under --sample-viewer.
+  if (!parseEither(ambientOcclusion, "on", true, "off", false, options.settings.ambientOcclusion)) {
+    return fail("--ao " + ambientOcclusion + ": expected on or off");
+  }
+  const bool window = !options.headless && options.command == Command::Render;
+  if (!given("--ao") && window && !options.sampleViewer) options.settings.ambientOcclusion = true;
+  if (!std::isfinite(options.settings.ambientOcclusionRadius) || options.settings.ambientOcclusionRadius <= 0.0f ||
+      options.settings.ambientOcclusionRadius > 1000.0f) {
+    return fail("--ao-radius: expected a radius in metres above 0 and at most 1000");
+  }
+  if (!std::isfinite(options.settings.ambientOcclusionStrength) || options.settings.ambientOcclusionStrength < 0.0f ||
+      options.settings.ambientOcclusionStrength > 16.0f) {
+    return fail("--ao-strength: expected a strength from 0 to 16");
+  }
+  if (exposure == "auto") {
+    options.settings.autoExposure = true;
+  } else if (given("--exposure")) {
+    std::istringstream number(exposure);
+    float ev = 0.0f;
+    if (!(number >> ev) || !(number >> std::ws).eof()) return fail("--exposure " + exposure + ": expected auto or an EV");
+    options.settings.exposureEv = ev;
+  } else if (window && !options.sampleViewer) {
+    options.settings.autoExposure = true;
+  }
+  if (given("--exposure-compensation") && !options.settings.autoExposure) {
+    return fail("--exposure-compensation needs --exposure auto (a fixed exposure is --exposure EV)");
   }
   if (!parseEither(vsync, "on", true, "off", false, options.vsync)) return fail("--vsync " + vsync + ": expected on or off");
   options.lightingGiven = given("--lighting");

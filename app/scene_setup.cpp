@@ -128,8 +128,9 @@ renderer::RenderSettings initialSettings(const Options& options, const LoadedSce
     }
   }
   if (options.sunOff) settings.sun.enabled = false;
-  // The built-in scene's lights are set for an exposure of about 1/4 (src/scene/default_scene.cpp).
-  if (scene.builtIn && !options.exposureGiven) settings.exposureEv = -2.0f;
+  // The built-in scene's lights are set for an exposure of about 1/4 (src/scene/default_scene.cpp); automatic
+  // exposure finds its own.
+  if (scene.builtIn && !options.exposureGiven && !settings.autoExposure) settings.exposureEv = -2.0f;
   return settings;
 }
 

@@ -160,6 +160,7 @@ int WindowApp::run() {
     const float seconds = static_cast<float>(std::min(now - previous, 0.25));
     previous = now;
     advanceAnimation(seconds);
+    settings_.exposureFrameSeconds = seconds;  // automatic exposure adapts in real time
     ui::FrameRequest request{.camera = camera_.update(cameraInput(events.scroll), seconds),
                              .settings = &settings_,
                              .seconds = seconds};

@@ -11,6 +11,10 @@ layout(set = 1, binding = 1) uniform sampler2D gbufferNormal;
 layout(set = 1, binding = 2) uniform sampler2D gbufferParameters;
 layout(set = 1, binding = 3) uniform sampler2D gbufferEmissive;
 layout(set = 1, binding = 4) uniform sampler2D depthTexture;
+layout(set = 1, binding = kAmbientOcclusionBinding) uniform sampler2D ambientOcclusionTexture;
+
+// The screen-space ambient occlusion of the pixel readSurface() last read (1 with kFlagAmbientOcclusion off).
+float screenSpaceOcclusion = 1.0;
 
 // Returns false for background pixels (depth 0 under reverse Z).
 bool readSurface(ivec2 pixel, out Surface surface, out float depth) {
@@ -22,7 +26,10 @@ bool readSurface(ivec2 pixel, out Surface surface, out float depth) {
   surface.position = reconstructWorldPosition(uv, depth, frame.inverseViewProjection);
   surface.normal = decodeNormal(texelFetch(gbufferNormal, pixel, 0), (frame.flags & kFlagOctahedralNormals) != 0u);
   surface.baseColor = albedo.rgb;
-  surface.occlusion = albedo.a;
+  // The material's occlusion times the screen-space one (passes/ambient_occlusion): both scale only the
+  // indirect light. Off, the factor is exactly 1 and the target is not read.
+  if ((frame.flags & kFlagAmbientOcclusion) != 0u) screenSpaceOcclusion = texelFetch(ambientOcclusionTexture, pixel, 0).r;
+  surface.occlusion = albedo.a * screenSpaceOcclusion;
   surface.roughness = parameters.r;
   surface.metallic = parameters.g;
   surface.emissive = texelFetch(gbufferEmissive, pixel, 0).rgb;
@@ -44,6 +51,7 @@ vec3 debugColor(Surface surface, float depth, uint lightCount) {
     case kViewDepth: return vec3(pow(depth, 0.25));
     case kViewPosition: return fract(surface.position);
     case kViewAmbientOcclusion: return vec3(surface.occlusion);
+    case kViewScreenSpaceAmbientOcclusion: return vec3(screenSpaceOcclusion);
     case kViewEmissive: return surface.emissive;
     case kViewShadowCascades: {
       const vec3 colors[4] = vec3[4](vec3(1, 0.3, 0.3), vec3(0.3, 1, 0.3), vec3(0.3, 0.3, 1), vec3(1, 1, 0.3));

@@ -30,6 +30,7 @@ SHARED_CONST(uint, kGBufferEmissiveBinding, 3u);
 SHARED_CONST(uint, kDepthBinding, 4u);
 SHARED_CONST(uint, kHdrOutputBinding, 5u);
 SHARED_CONST(uint, kLightTilesBinding, 6u);
+SHARED_CONST(uint, kAmbientOcclusionBinding, 7u);  // FrameTargets::ambientOcclusion (both paths)
 
 // Set 2 of the lighting, forward and skybox passes: what lights a surface besides punctual lights.
 SHARED_CONST(uint, kEnvironmentSet, 2u);

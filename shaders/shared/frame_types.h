@@ -23,6 +23,9 @@ SHARED_CONST(uint, kViewEmissive, 8u);
 SHARED_CONST(uint, kViewShadowCascades, 9u);
 SHARED_CONST(uint, kViewIrradiance, 10u);
 SHARED_CONST(uint, kViewLightCount, 11u);
+// The screen-space ambient occlusion alone (passes/ambient_occlusion); kViewAmbientOcclusion shows the
+// occlusion the lighting applies: the material's times the screen-space one.
+SHARED_CONST(uint, kViewScreenSpaceAmbientOcclusion, 12u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);
@@ -39,6 +42,10 @@ SHARED_CONST(uint, kFlagSun, 8u);
 SHARED_CONST(uint, kFlagGammaOutput, 16u);  // encode with pow(1/2.2) into a UNORM target (Sample Viewer)
 SHARED_CONST(uint, kFlagSampleViewerBackground, 32u);  // the Sample Viewer's background projection (skybox)
 SHARED_CONST(uint, kFlagOctahedralNormals, 64u);  // G-buffer normal encoding (lib/packing.glsl)
+// The lighting multiplies the screen-space ambient occlusion target into the indirect light.
+SHARED_CONST(uint, kFlagAmbientOcclusion, 128u);
+// The tone map takes its exposure from ExposureState (passes/exposure) instead of environment.w.
+SHARED_CONST(uint, kFlagAutoExposure, 256u);
 
 struct FrameUniforms {
   mat4 view;

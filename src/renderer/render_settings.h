@@ -51,6 +51,20 @@ struct RenderSettings {
   // Bloom (passes/bloom): hdr = mix(hdr, bloom, strength), clamped to [0, 1]. 0 (the default, so headless
   // renders, tests and references stay as they were) adds no pass; the window starts at kWindowBloomStrength.
   float bloomStrength = 0.0f;
+  // Screen-space ambient occlusion (passes/ambient_occlusion): GTAO multiplied into the material occlusion,
+  // darkening only the indirect (image-based) light. Off (the default, so headless renders, tests and
+  // references stay as they were) adds no pass; the window starts with it on (app/cli.cpp).
+  bool ambientOcclusion = false;
+  float ambientOcclusionRadius = 1.0f;    // world-space search radius, metres
+  float ambientOcclusionStrength = 1.0f;  // factor = visibility^strength (1: the physical visibility)
+  // Automatic exposure (passes/exposure): a luminance histogram of the final HDR image sets the exposure
+  // the tone map applies on the GPU; exposureEv is then a compensation on top. Off (the default headless):
+  // the fixed exposure 2^exposureEv. The window starts with it on unless --exposure EV was given.
+  bool autoExposure = false;
+  float exposureTimeConstantSeconds = 1.0f;  // adaptation: exponential, this time constant
+  // The time the frame being built advances the adaptation: the window's frame time; headless and bench
+  // keep this fixed 1/60 s a frame, so their renders are deterministic.
+  float exposureFrameSeconds = 1.0f / 60.0f;
 };
 
 // The bloom strength the interactive window starts with unless --bloom is given.

@@ -5,7 +5,7 @@
 namespace salamander::renderer {
 
 Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution,
-                                            bool visibilityBuffer) {
+                                            bool visibilityBuffer, bool ambientOcclusionStorage) {
   RenderTargets targets;
   targets.extent_ = extent;
   const VkImageUsageFlags color = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
@@ -28,6 +28,10 @@ Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D
       {&targets.hdr_, VK_FORMAT_R16G16B16A16_SFLOAT, color | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
        "hdr"},
   };
+  descriptions.push_back({&targets.ambientOcclusion_, VK_FORMAT_R8_UNORM,
+                          VK_IMAGE_USAGE_SAMPLED_BIT |
+                              (ambientOcclusionStorage ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
+                          "ambient occlusion"});
   if (visibilityBuffer) {
     descriptions.push_back({&targets.visibility_, VK_FORMAT_R32_UINT, color, "visibility"});
   }
@@ -62,7 +66,8 @@ std::vector<RenderTargets::Target> RenderTargets::targetList() const {
   return {{&depth_, &FrameTargets::depth},           {&albedo_, &FrameTargets::albedo},
           {&normal_, &FrameTargets::normal},         {&parameters_, &FrameTargets::parameters},
           {&emissive_, &FrameTargets::emissive},     {&hdr_, &FrameTargets::hdr},
-          {&shadowMap_, &FrameTargets::shadowMap},   {&visibility_, &FrameTargets::visibility}};
+          {&shadowMap_, &FrameTargets::shadowMap},   {&visibility_, &FrameTargets::visibility},
+          {&ambientOcclusion_, &FrameTargets::ambientOcclusion}};
 }
 
 void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& targets, bool keepShadowMap) const {

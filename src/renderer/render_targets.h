@@ -17,8 +17,9 @@ namespace salamander::renderer {
 
 class RenderTargets {
  public:
+  // `ambientOcclusionStorage`: the ambient occlusion target is also a storage image (the pass can run).
   static Result<RenderTargets> create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution,
-                                      bool visibilityBuffer);
+                                      bool visibilityBuffer, bool ambientOcclusionStorage);
 
   // Imports every target into `graph` (layout UNDEFINED: discarded) and fills `targets` (not the output).
   // With `keepShadowMap` the shadow map keeps its layout and contents (cached cascades: ShadowCache).
@@ -41,6 +42,7 @@ class RenderTargets {
   VkExtent2D extent_{};
   gpu::Image depth_, albedo_, normal_, parameters_, emissive_, hdr_, shadowMap_;
   gpu::Image visibility_;  // empty without the visibility path
+  gpu::Image ambientOcclusion_;  // R8_UNORM; sampled by the lighting even where no pass writes it (unread then)
   std::vector<gpu::UniqueImageView> cascadeViews_;
   std::vector<frame::AccessState> lastStates_;  // in targetList() order
 };

@@ -122,7 +122,16 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto forward = passes::ForwardBlendPass::create(context_, layouts);
   if (!forward) return forward.error();
   forwardPass_ = std::move(forward).value();
-  auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat, options.framesInFlight);
+  auto exposure = passes::ExposurePass::create(context_);
+  if (!exposure) return exposure.error();
+  exposurePass_ = std::move(exposure).value();
+  if (auto occlusion = passes::AmbientOcclusionPass::create(context_, layouts); !occlusion) {
+    log::info("ambient occlusion unavailable ({}); --ao is ignored", occlusion.error().message);
+  } else {
+    ambientOcclusionPass_ = std::move(occlusion).value();
+  }
+  auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat, options.framesInFlight,
+                                             exposurePass_.stateBuffer());
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
   auto bloom = passes::BloomPass::create(context_);
@@ -141,7 +150,8 @@ Status Renderer::initialize(const RendererOptions& options) {
 }
 
 Status Renderer::resize(VkExtent2D extent) {
-  auto targets = RenderTargets::create(context_, extent, options_.shadowResolution, visibilityPass_.has_value());
+  auto targets = RenderTargets::create(context_, extent, options_.shadowResolution, visibilityPass_.has_value(),
+                                       ambientOcclusionPass_.has_value());
   if (!targets) return targets.error();
   targets_ = std::move(targets).value();
   shadowCache_.invalidate();
@@ -152,6 +162,7 @@ Status Renderer::resize(VkExtent2D extent) {
   lightingPass_.bindTargets(frameTargets_);
   tonemapPass_.bindTargets(frameTargets_);
   if (visibilityPass_) SALAMANDER_TRY(visibilityPass_->bindTargets(frameTargets_));
+  if (ambientOcclusionPass_) SALAMANDER_TRY(ambientOcclusionPass_->bindTargets(frameTargets_));
   const std::vector<gpu::DescriptorWrite> environmentWrites = {
       gpu::imageWrite(shared::kShadowMapBinding, targets_.shadowMap().view(), shadowSampler_.get(),
                       VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL),
@@ -240,7 +251,9 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
             (settings.multiScatter ? shared::kFlagMultiScatter : 0u) | (settings.sun.enabled ? shared::kFlagSun : 0u) |
             (settings.gammaOutput ? shared::kFlagGammaOutput : 0u) |
             (settings.sampleViewerBackground ? shared::kFlagSampleViewerBackground : 0u) |
-            (settings.octahedralNormals ? shared::kFlagOctahedralNormals : 0u);
+            (settings.octahedralNormals ? shared::kFlagOctahedralNormals : 0u) |
+            (settings.ambientOcclusion && ambientOcclusionPass_ ? shared::kFlagAmbientOcclusion : 0u) |
+            (settings.autoExposure ? shared::kFlagAutoExposure : 0u);
 
   FrameSlot& frameSlot = slots_[slot];
   std::memcpy(frameSlot.uniforms.mapped(), &u, sizeof(u));
@@ -317,6 +330,12 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
     depthPrepass_.addTo(graph, frameTargets_, passFrame_);
     gbufferPass_.addTo(graph, frameTargets_, passFrame_);
   }
+  // Ambient occlusion from the depth and normals either G-buffer path wrote; read by the lighting.
+  ambientOcclusionRan_ = (uniforms_.flags & shared::kFlagAmbientOcclusion) != 0;
+  if (ambientOcclusionRan_) {
+    ambientOcclusionPass_->addTo(graph, frameTargets_, passFrame_,
+                                 {.radius = settings.ambientOcclusionRadius, .strength = settings.ambientOcclusionStrength});
+  }
   lightingPass_.addTo(graph, frameTargets_, passFrame_,
                       settings.lighting == LightingPath::Compute ? passes::LightingPass::Path::Compute
                                                                  : passes::LightingPass::Path::Fragment);
@@ -329,18 +348,31 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   if (Status bloom = bloomPass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent, bloomStrength); !bloom) {
     log::warn("bloom skipped: {}", bloom.error().message);
   }
+  // Automatic exposure measures the image the tone map reads (debug views have no exposure).
+  frame::BufferHandle exposureState;
+  exposureRan_ = settings.autoExposure && settings.debugView == shared::kViewFinal;
+  if (exposureRan_) {
+    exposureState = exposurePass_.importState(graph);
+    exposurePass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent,
+                        {.frameSeconds = settings.exposureFrameSeconds,
+                         .timeConstantSeconds = settings.exposureTimeConstantSeconds,
+                         .compensationEv = settings.exposureEv});
+  }
   // Tone mapping follows the lighting path: compute with compute lighting (where the output allows it).
-  tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute);
+  tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute, exposureState);
 }
 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {
   targets_.rememberStates(graph, frameTargets_);
   bloomPass_.finishFrame(graph);
+  if (ambientOcclusionRan_) ambientOcclusionPass_->finishFrame(graph);
+  if (exposureRan_) exposurePass_.finishFrame(graph);
   if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
 }
 
 VkDeviceSize Renderer::renderTargetBytes() const {
-  return targets_.bytes() + bloomPass_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0);
+  return targets_.bytes() + bloomPass_.bytes() + (visibilityPass_ ? visibilityPass_->bufferBytes() : 0) +
+         (ambientOcclusionPass_ ? ambientOcclusionPass_->bytes() : 0);
 }
 
 }  // namespace salamander::renderer

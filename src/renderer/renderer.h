@@ -1,7 +1,8 @@
 // 3 FRAME: assembles one frame. Owns the passes, the render targets, and the per-frame-in-flight uniform
 // and light buffers; decides which passes run, in what order, with what inputs:
-//   shadow cascades -> depth prepass -> gbuffer -> lighting (fragment or compute) -> skybox ->
-//   forward blend -> bloom (strength > 0) -> tonemap -> (caller: readback or present)
+//   shadow cascades -> depth prepass -> gbuffer -> ambient occlusion (on) -> lighting (fragment or
+//   compute) -> skybox -> forward blend -> bloom (strength > 0) -> exposure (auto) -> tonemap ->
+//   (caller: readback or present)
 // or, with the visibility path (RenderSettings::gbuffer), visibility + material classification and
 // resolve (passes/visibility) in place of the depth prepass and gbuffer.
 // It declares passes into a RenderGraph; it records no barrier itself.
@@ -24,7 +25,9 @@
 #include "passes/shadow/shadow_cache.h"
 #include "passes/shadow/shadow_pass.h"
 #include "passes/skybox/skybox_pass.h"
+#include "passes/ambient_occlusion/ambient_occlusion_pass.h"
 #include "passes/bloom/bloom_pass.h"
+#include "passes/exposure/exposure_pass.h"
 #include "passes/tonemap/tonemap_pass.h"
 #include "passes/visibility/visibility_pass.h"
 #include "renderer/camera.h"
@@ -70,6 +73,11 @@ class Renderer {
   [[nodiscard]] GBufferPath gbufferPath() const { return gbufferPath_; }
   // The shadow cascades the last buildFrame() rendered (bit i: cascade i); the others were kept.
   [[nodiscard]] std::uint32_t cascadesRendered() const { return passFrame_.cascadesToRender; }
+  // Whether screen-space ambient occlusion can run here (R8_UNORM storage images); when not, the setting
+  // is ignored (logged once at creation).
+  [[nodiscard]] bool ambientOcclusionAvailable() const { return ambientOcclusionPass_.has_value(); }
+  // Automatic exposure starts over from its initial state on the next frame (tests; a scene change).
+  void resetExposure() { exposurePass_.reset(); }
 
  private:
   Renderer(gpu::GpuContext& context, const upload::GpuScene& scene, const passes::Environment& environment)
@@ -104,6 +112,10 @@ class Renderer {
   passes::SkyboxPass skyboxPass_;
   passes::ForwardBlendPass forwardPass_;
   passes::BloomPass bloomPass_;
+  std::optional<passes::AmbientOcclusionPass> ambientOcclusionPass_;
+  passes::ExposurePass exposurePass_;
+  bool ambientOcclusionRan_ = false;  // the last buildFrame() added the ambient occlusion passes
+  bool exposureRan_ = false;          // the last buildFrame() imported the exposure state
   passes::TonemapPass tonemapPass_;
   std::optional<passes::VisibilityPass> visibilityPass_;
   GBufferPath gbufferPath_ = GBufferPath::Raster;

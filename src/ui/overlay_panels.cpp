@@ -165,8 +165,16 @@ void settingsSection(renderer::RenderSettings& settings) {
     }
     ImGui::EndCombo();
   }
-  ImGui::SliderFloat("exposure EV", &settings.exposureEv, -10.0f, 10.0f, "%.2f");
+  ImGui::Checkbox("auto exposure", &settings.autoExposure);  // then the EV below is a compensation
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  ImGui::SliderFloat("##exposureEv", &settings.exposureEv, -10.0f, 10.0f, "EV %.2f");
   ImGui::SliderFloat("bloom", &settings.bloomStrength, 0.0f, 0.5f, "%.3f");  // 0: the bloom passes do not run
+  ImGui::Checkbox("AO", &settings.ambientOcclusion);  // off: the ambient occlusion passes do not run
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  ImGui::SliderFloat("##aoRadius", &settings.ambientOcclusionRadius, 0.05f, 5.0f, "radius %.2f m", ImGuiSliderFlags_Logarithmic);
+  ImGui::SliderFloat("AO strength", &settings.ambientOcclusionStrength, 0.0f, 4.0f, "%.2f");
   ImGui::Checkbox("sun", &settings.sun.enabled);
   ImGui::SliderFloat("azimuth", &settings.sun.azimuthDegrees, -180.0f, 180.0f, "%.0f deg");
   ImGui::SliderFloat("elevation", &settings.sun.elevationDegrees, -10.0f, 90.0f, "%.1f deg");

@@ -26,6 +26,7 @@ struct FrameTargets {
   TargetImage parameters;  // R8G8_UNORM: r roughness, g metallic
   TargetImage emissive;    // B10G11R11_UFLOAT: emitted radiance
   TargetImage hdr;         // R16G16B16A16_SFLOAT: lit scene
+  TargetImage ambientOcclusion;  // R8_UNORM: screen-space ambient occlusion, 1 = unoccluded (passes/ambient_occlusion)
   TargetImage output;      // the tone-mapped image (offscreen or swapchain)
   TargetImage shadowMap;   // D32_SFLOAT array, one layer per cascade
   TargetImage visibility;  // R32_UINT visibility ids (shared/visibility_types.h); no handle without that path

@@ -15,7 +15,8 @@ Result<ComputeLighting> ComputeLighting::create(gpu::GpuContext& context, const 
        {shared::kGBufferParametersBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
        {shared::kGBufferEmissiveBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
        {shared::kDepthBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
-       {shared::kHdrOutputBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute}},
+       {shared::kHdrOutputBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute},
+       {shared::kAmbientOcclusionBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute}},
       1, "lighting compute gbuffer");
   lighting.layout_ = gpu::createPipelineLayout(
       context, {layouts.frame, lighting.gbufferTable_.layout(), layouts.environment}, 0, "lighting compute layout");
@@ -36,6 +37,7 @@ void ComputeLighting::bindTargets(const FrameTargets& targets, VkSampler gbuffer
                       frame::accessState(frame::Use::SampledDepthCompute).layout),
       gpu::imageWrite(shared::kHdrOutputBinding, targets.hdr.view, VK_NULL_HANDLE,
                       frame::accessState(frame::Use::StorageWriteCompute).layout),
+      gpu::imageWrite(shared::kAmbientOcclusionBinding, targets.ambientOcclusion.view, gbufferSampler, sampled),
   };
   if (gbufferSet_ == VK_NULL_HANDLE) {
     gbufferSet_ = gbufferTable_.allocate(writes, "lighting compute gbuffer set");
@@ -53,6 +55,7 @@ void ComputeLighting::addTo(frame::RenderGraph& graph, const FrameTargets& targe
                  {targets.emissive.handle, frame::Use::SampledCompute},
                  {targets.depth.handle, frame::Use::SampledDepthCompute},
                  {targets.shadowMap.handle, frame::Use::SampledDepthCompute},
+                 {targets.ambientOcclusion.handle, frame::Use::SampledCompute},  // read with kFlagAmbientOcclusion
                  {targets.hdr.handle, frame::Use::StorageWriteCompute}},
                 {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());

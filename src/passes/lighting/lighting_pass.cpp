@@ -13,7 +13,8 @@ std::vector<gpu::BindingSlot> gbufferSlots() {
           {shared::kGBufferNormalBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
           {shared::kGBufferParametersBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
           {shared::kGBufferEmissiveBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
-          {shared::kDepthBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages}};
+          {shared::kDepthBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages},
+          {shared::kAmbientOcclusionBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, stages}};
 }
 }  // namespace
 
@@ -52,6 +53,8 @@ void LightingPass::bindTargets(const FrameTargets& targets) {
       gpu::imageWrite(shared::kGBufferEmissiveBinding, targets.emissive.view, sampler,
                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
       gpu::imageWrite(shared::kDepthBinding, targets.depth.view, sampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kAmbientOcclusionBinding, targets.ambientOcclusion.view, sampler,
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
   };
   if (gbufferSet_ == VK_NULL_HANDLE) {
     gbufferSet_ = gbufferTable_.allocate(writes, "lighting gbuffer set");
@@ -74,6 +77,7 @@ void LightingPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets,
                  {targets.emissive.handle, frame::Use::SampledFragment},
                  {targets.depth.handle, frame::Use::SampledDepthFragment},
                  {targets.shadowMap.handle, frame::Use::SampledDepthFragment},
+                 {targets.ambientOcclusion.handle, frame::Use::SampledFragment},  // read with kFlagAmbientOcclusion
                  {targets.hdr.handle, frame::Use::ColorAttachmentWrite}},
                 {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   beginRendering(commandBuffer, targets.extent, {{.view = targets.hdr.view, .discardPrevious = true}},

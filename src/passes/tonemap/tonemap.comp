@@ -6,11 +6,14 @@
 #include "lib/frame.glsl"
 #include "lib/packing.glsl"
 #include "lib/tonemap.glsl"
+#include "shared/exposure_types.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(constant_id = 0) const bool kEncodeSrgb = true;
 
 layout(set = 1, binding = 0) uniform sampler2D hdrImage;
+// Automatic exposure (passes/exposure): read only with kFlagAutoExposure.
+layout(set = 1, binding = 2, scalar) readonly buffer ExposureBlock { ExposureState exposureState; };
 layout(set = 1, binding = 1, rgba8) uniform writeonly image2D outputImage;
 
 void main() {
@@ -18,7 +21,8 @@ void main() {
   if (any(greaterThanEqual(pixel, imageSize(outputImage)))) return;
   vec3 color = texelFetch(hdrImage, pixel, 0).rgb;
   if (frame.debugView == kViewFinal) {
-    color = applyTonemap(frame.tonemapper, color * frame.environment.w);
+    float exposure = (frame.flags & kFlagAutoExposure) != 0u ? exposureState.multiplier : frame.environment.w;
+    color = applyTonemap(frame.tonemapper, color * exposure);
   }
   color = clamp(color, 0.0, 1.0);
   if ((frame.flags & kFlagGammaOutput) != 0u) color = pow(color, vec3(1.0 / 2.2));

@@ -4,8 +4,11 @@
 // the Sample Viewer's plain gamma 2.2.
 #include "lib/frame.glsl"
 #include "lib/tonemap.glsl"
+#include "shared/exposure_types.h"
 
 layout(set = 1, binding = 0) uniform sampler2D hdrImage;
+// Automatic exposure (passes/exposure): read only with kFlagAutoExposure.
+layout(set = 1, binding = 1, scalar) readonly buffer ExposureBlock { ExposureState exposureState; };
 
 layout(location = 0) in vec2 inUv;
 layout(location = 0) out vec4 outColor;
@@ -13,7 +16,8 @@ layout(location = 0) out vec4 outColor;
 void main() {
   vec3 color = texelFetch(hdrImage, ivec2(gl_FragCoord.xy), 0).rgb;
   if (frame.debugView == kViewFinal) {
-    color = applyTonemap(frame.tonemapper, color * frame.environment.w);
+    float exposure = (frame.flags & kFlagAutoExposure) != 0u ? exposureState.multiplier : frame.environment.w;
+    color = applyTonemap(frame.tonemapper, color * exposure);
   }
   color = clamp(color, 0.0, 1.0);
   if ((frame.flags & kFlagGammaOutput) != 0u) color = pow(color, vec3(1.0 / 2.2));

@@ -9,15 +9,18 @@
 namespace salamander::passes {
 
 Result<TonemapPass> TonemapPass::create(gpu::GpuContext& context, const SharedLayouts& layouts, VkFormat outputFormat,
-                                        std::uint32_t framesInFlight) {
+                                        std::uint32_t framesInFlight, VkBuffer exposureState) {
   TonemapPass pass;
+  pass.exposureState_ = exposureState;
   pass.sampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_NEAREST,
                                                .minFilter = VK_FILTER_NEAREST,
                                                .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                                .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                                .maxLod = 0.0f,
                                                .name = "tonemap sampler"});
-  pass.table_ = gpu::DescriptorTable(context, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}},
+  pass.table_ = gpu::DescriptorTable(context,
+                                     {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}},
                                      1, "tonemap input");
   pass.layout_ = gpu::createPipelineLayout(context, {layouts.frame, pass.table_.layout()}, 0, "tonemap layout");
   auto pipeline = gpu::createGraphicsPipeline(context, {.name = "tonemap",
@@ -31,7 +34,8 @@ Result<TonemapPass> TonemapPass::create(gpu::GpuContext& context, const SharedLa
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   pass.computeTable_ = gpu::DescriptorTable(context,
                                             {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
-                                             {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute}},
+                                             {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute},
+                                             {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute}},
                                             framesInFlight, "tonemap compute");
   pass.computeLayout_ = gpu::createPipelineLayout(context, {layouts.frame, pass.computeTable_.layout()}, 0,
                                                   "tonemap compute layout");
@@ -50,7 +54,8 @@ void TonemapPass::bindTargets(const FrameTargets& targets) {
   hdrView_ = targets.hdr.view;
   std::fill(computeSetOutputs_.begin(), computeSetOutputs_.end(), VK_NULL_HANDLE);  // rewritten on next use
   const std::vector<gpu::DescriptorWrite> writes = {
-      gpu::imageWrite(0, targets.hdr.view, sampler_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)};
+      gpu::imageWrite(0, targets.hdr.view, sampler_.get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      gpu::bufferWrite(1, exposureState_)};
   if (set_ == VK_NULL_HANDLE) {
     set_ = table_.allocate(writes, "tonemap input set");
   } else {
@@ -59,13 +64,19 @@ void TonemapPass::bindTargets(const FrameTargets& targets) {
 }
 
 void TonemapPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame,
-                        bool preferCompute) {
-  if (preferCompute && targets.output.storageView != VK_NULL_HANDLE && frame.slot < computeSets_.size()) {
+                        bool preferCompute, frame::BufferHandle exposure) {
+  const bool compute = preferCompute && targets.output.storageView != VK_NULL_HANDLE && frame.slot < computeSets_.size();
+  std::vector<frame::BufferUse> buffers;
+  if (exposure.valid()) {
+    buffers.push_back({exposure, compute ? frame::Use::StorageBufferReadCompute : frame::Use::StorageBufferReadGraphics});
+  }
+  if (compute) {
     const VkImageView output = targets.output.storageView;
     if (computeSetOutputs_[frame.slot] != output) {
       const std::vector<gpu::DescriptorWrite> writes = {
           gpu::imageWrite(0, hdrView_, sampler_.get(), frame::accessState(frame::Use::SampledCompute).layout),
-          gpu::imageWrite(1, output, VK_NULL_HANDLE, frame::accessState(frame::Use::StorageWriteCompute).layout)};
+          gpu::imageWrite(1, output, VK_NULL_HANDLE, frame::accessState(frame::Use::StorageWriteCompute).layout),
+          gpu::bufferWrite(2, exposureState_)};
       if (computeSets_[frame.slot] == VK_NULL_HANDLE) {
         computeSets_[frame.slot] = computeTable_.allocate(writes, "tonemap compute set " + std::to_string(frame.slot));
       } else {
@@ -77,7 +88,7 @@ void TonemapPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, 
     graph.addPass("tonemap",
                   {{targets.hdr.handle, frame::Use::SampledCompute},
                    {targets.output.handle, frame::Use::StorageWriteCompute}},
-                  {}, [this, &targets, &frame, set](VkCommandBuffer commandBuffer) {
+                  buffers, [this, &targets, &frame, set](VkCommandBuffer commandBuffer) {
                     vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, computePipeline_.get());
                     const VkDescriptorSet sets[2] = {frame.frameSet, set};
                     vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, computeLayout_.get(), 0, 2,
@@ -89,7 +100,7 @@ void TonemapPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, 
   graph.addPass("tonemap",
                 {{targets.hdr.handle, frame::Use::SampledFragment},
                  {targets.output.handle, frame::Use::ColorAttachmentWrite}},
-                {}, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
+                buffers, [this, &targets, &frame](VkCommandBuffer commandBuffer) {
                   beginRendering(commandBuffer, targets.extent, {{.view = targets.output.view, .discardPrevious = true}},
                                  std::nullopt);
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());

@@ -17,15 +17,21 @@ namespace salamander::passes {
 
 class TonemapPass {
  public:
+  // `exposureState`: the ExposureState buffer (passes/exposure) read instead of the frame's exposure when
+  // kFlagAutoExposure is set; it must outlive the pass.
   static Result<TonemapPass> create(gpu::GpuContext& context, const SharedLayouts& layouts, VkFormat outputFormat,
-                                    std::uint32_t framesInFlight);
+                                    std::uint32_t framesInFlight, VkBuffer exposureState);
   void bindTargets(const FrameTargets& targets);
   // `preferCompute`: the compute path where targets.output has a storage view (else the fragment path).
   // Rewrites this slot's compute set when the output view changed (the slot's last frame has completed).
-  void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame, bool preferCompute);
+  // `exposure`: this graph's handle of the ExposureState buffer when automatic exposure runs (invalid:
+  // the fixed exposure, the buffer is not read).
+  void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame, bool preferCompute,
+             frame::BufferHandle exposure = {});
 
  private:
   gpu::UniqueSampler sampler_;
+  VkBuffer exposureState_ = VK_NULL_HANDLE;
   gpu::DescriptorTable table_;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   gpu::UniquePipelineLayout layout_;
