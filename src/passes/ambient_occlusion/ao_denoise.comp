@@ -3,7 +3,7 @@
 // with the 4x4 slice pattern so that every pixel averages all 16 rotations, 32 slice directions). A
 // neighbour's weight falls from 1 to 0 as its distance to the centre's tangent plane grows from
 // depthTolerance to 2 * depthTolerance of the centre's view distance, so that the average never crosses a
-// depth edge. Writes the final factor visibility^strength (1 on the background), which the lighting
+// depth edge. Eight gathers (four of depth, four of the raw visibility) read the 32 texels. Writes the final factor visibility^strength (1 on the background), which the lighting
 // multiplies into the indirect light.
 #extension GL_EXT_scalar_block_layout : require
 #include "lib/frame.glsl"
@@ -34,15 +34,20 @@ void main() {
   float tolerance = push.depthTolerance * -position.z;
   float sum = 0.0;
   float total = 0.0;
-  const int half_ = int(kAmbientOcclusionDenoiseSize) / 2;
-  for (int y = -half_; y < half_; ++y) {
-    for (int x = -half_; x < half_; ++x) {
-      ivec2 samplePixel = clamp(pixel + ivec2(x, y), ivec2(0), size - 1);
-      float sampleDepth = texelFetch(depthTexture, samplePixel, 0).r;
-      if (sampleDepth <= 0.0) continue;
-      float planeDistance = abs(dot(viewPosition(vec2(samplePixel) + 0.5, sampleDepth) - position, normal));
+  // Four 2x2 gathers of depth and of the raw visibility cover the window (clamp to edge at the borders):
+  // a gather at the corner shared by four texels returns them as (x: -+, y: ++, z: +-, w: --) about it.
+  const ivec2 texelOffsets[4] = ivec2[4](ivec2(0, 1), ivec2(1, 1), ivec2(1, 0), ivec2(0, 0));
+  for (int block = 0; block < 4; ++block) {
+    ivec2 corner = pixel + ivec2(block & 1, block >> 1) * 2 - 1;  // the corner between the block's texels
+    vec2 uv = vec2(corner) * frame.viewport.zw;
+    vec4 depths = textureGather(depthTexture, uv, 0);
+    vec4 visibilities = textureGather(rawVisibility, uv, 0);
+    for (int texel = 0; texel < 4; ++texel) {
+      if (depths[texel] <= 0.0) continue;
+      ivec2 samplePixel = clamp(corner - 1 + texelOffsets[texel], ivec2(0), size - 1);
+      float planeDistance = abs(dot(viewPosition(vec2(samplePixel) + 0.5, depths[texel]) - position, normal));
       float weight = clamp(2.0 - planeDistance / tolerance, 0.0, 1.0);
-      sum += weight * texelFetch(rawVisibility, samplePixel, 0).r;
+      sum += weight * visibilities[texel];
       total += weight;
     }
   }
