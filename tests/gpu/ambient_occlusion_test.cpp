@@ -94,17 +94,17 @@ TEST_F(AmbientOcclusionTest, FootOfAWallSeesAQuarterSpace) {
   scene::CpuScene scene = scene::makePlaneScene(glm::vec3(0.5f), false);
   const int wall = scene::addPlaneMesh(scene, 0, 50.0f, 50.0f);
   scene::addInstance(scene, wall, glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1, 0, 0)), "wall");
-  constexpr VkExtent2D kExtent{384, 384};
+  constexpr VkExtent2D kExtent{512, 512};
   render_ = prepareRender(context(), scene, testSky(), kExtent);
   ASSERT_TRUE(render_.session);
   renderer::CameraState camera;
   camera.eye = {0.0f, 2.5f, 2.5f};
   camera.target = {0.0f, 0.0f, 0.0f};
-  constexpr float kRadius = 2.0f;
+  constexpr float kRadius = 1.0f;
   const output::ReadbackImage image = render_.session->render(1, camera, occlusionView(kRadius));
   saveForInspection(image, "ambient_occlusion_wall_ssao");
-  // Floor pixels 1 to 5 cm in front of the wall, within a metre of the view's centre line: at most 2.5%
-  // of the radius away from the corner.
+  // Floor pixels 0.5 to 2.5 cm in front of the wall (about 2 pixel rows), within a metre of the view's centre
+  // line: at most 2.5% of the radius away from the corner.
   double sum = 0.0;
   int pixels = 0;
   double farSum = 0.0;
@@ -114,10 +114,10 @@ TEST_F(AmbientOcclusionTest, FootOfAWallSeesAQuarterSpace) {
       const std::optional<glm::dvec3> point = floorPoint(camera, kExtent, x, y);
       if (!point || std::abs(point->x) > 1.0) continue;
       const double visibility = pixelLinear(image, x, y).g;
-      if (point->z >= 0.01 && point->z <= 0.05) {
+      if (point->z >= 0.005 && point->z <= 0.025) {
         sum += visibility;
         ++pixels;
-      } else if (point->z >= 2.2 * kRadius && point->z <= 3.0 * kRadius) {  // beyond the radius: open floor
+      } else if (point->z >= 1.1 * kRadius && point->z <= 1.4 * kRadius) {  // beyond the radius: open floor
         farSum += visibility;
         ++farPixels;
       }
@@ -129,7 +129,7 @@ TEST_F(AmbientOcclusionTest, FootOfAWallSeesAQuarterSpace) {
   EXPECT_NEAR(mean, 0.5, 0.05) << "the cosine-weighted visibility of a quarter space";
   EXPECT_GE(farSum / farPixels, 0.98) << "the floor beyond the radius is open";
   RecordProperty("cornerVisibility", std::to_string(mean));
-  std::printf("foot of a wall (1..5 cm, radius %.1f m): mean visibility %.4f over %d pixels; open floor %.4f\n",
+  std::printf("foot of a wall (0.5..2.5 cm, radius %.1f m): mean visibility %.4f over %d pixels; open floor %.4f\n",
               kRadius, mean, pixels, farSum / farPixels);
 }
 
@@ -149,11 +149,18 @@ TEST_F(AmbientOcclusionTest, OffIsTodaysImageAndOnDarkensOnlyIndirectLight) {
   ASSERT_EQ(before.rgba8.size(), after.rgba8.size());
   EXPECT_EQ(std::memcmp(before.rgba8.data(), after.rgba8.data(), before.rgba8.size()), 0)
       << "AO off must leave the image exactly as it was";
+  // Darker only: compared without tone mapping (Khronos PBR Neutral's offset couples the channels, so a
+  // darker channel can brighten the others by a code).
+  renderer::RenderSettings linear = linearSettings();
+  linear.exposureEv = -2.0f;
+  const output::ReadbackImage linearOff = render_.session->render(2, camera, linear);
+  linear.ambientOcclusion = true;
+  const output::ReadbackImage linearOn = render_.session->render(2, camera, linear);
   long darker = 0, brighter = 0;
-  for (std::size_t index = 0; index < before.rgba8.size(); ++index) {
+  for (std::size_t index = 0; index < linearOff.rgba8.size(); ++index) {
     if (index % 4 == 3) continue;
-    darker += withOcclusion.rgba8[index] < before.rgba8[index];
-    brighter += withOcclusion.rgba8[index] > before.rgba8[index];
+    darker += linearOn.rgba8[index] < linearOff.rgba8[index];
+    brighter += linearOn.rgba8[index] > linearOff.rgba8[index];
   }
   EXPECT_GT(darker, long(before.rgba8.size() / 100)) << "AO on should darken the contact regions";
   EXPECT_EQ(brighter, 0) << "occlusion never adds light";

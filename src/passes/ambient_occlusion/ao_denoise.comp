@@ -51,6 +51,6 @@ void main() {
       total += weight;
     }
   }
-  float visibility = total > 0.0 ? sum / total : texelFetch(rawVisibility, pixel, 0).r;
+  float visibility = (total > 0.0 ? sum / total : texelFetch(rawVisibility, pixel, 0).r) / kAmbientOcclusionRawScale;
   imageStore(ambientOcclusion, pixel, vec4(pow(clamp(visibility, 0.0, 1.0), push.strength)));
 }

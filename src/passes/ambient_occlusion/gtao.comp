@@ -3,12 +3,13 @@
 // Indirect Occlusion"; the structure follows Intel's XeGTAO): for each pixel, kAmbientOcclusionSlices
 // slices (planes through the view vector along a screen direction) rotated by the 4x4 pattern; in each,
 // the highest horizon on both sides is searched within the world radius (kAmbientOcclusionSteps depth
-// samples a side, squared spacing, a linear falloff over the outer 61.5% of the radius that lowers a far
+// samples a side on the slice's screen line, bilinear depth from one gather each, squared spacing, a linear falloff over the outer 61.5% of the radius that lowers a far
 // sample towards the tangent plane), then the cosine-weighted visibility between the two horizons is
 // integrated in closed form against the normal projected into the slice, weighted by the projected
 // normal's length (the paper's equation 10). Unoccluded, the result is 1; an average over slice
 // directions converges to the cosine-weighted visibility of the hemisphere. Writes the raw visibility
-// (r8, 1 on the background); ao_denoise.comp filters it.
+// times kAmbientOcclusionRawScale (r8; one pixel's slices alone may exceed 1), 1 on the background;
+// ao_denoise.comp filters it.
 #extension GL_EXT_scalar_block_layout : require
 #include "lib/frame.glsl"
 #include "lib/packing.glsl"
@@ -31,7 +32,7 @@ void main() {
   if (any(greaterThanEqual(pixel, size))) return;
   float depth = texelFetch(depthTexture, pixel, 0).r;
   if (depth <= 0.0) {
-    imageStore(rawVisibility, pixel, vec4(1.0));
+    imageStore(rawVisibility, pixel, vec4(kAmbientOcclusionRawScale));
     return;
   }
   vec3 position = viewPosition(vec2(pixel) + 0.5, depth);
@@ -41,7 +42,7 @@ void main() {
   // The radius in pixels at this depth; under a pixel there is nothing to search.
   float radiusPixels = push.radius * frame.projection[0][0] * 0.5 * frame.viewport.x / -position.z;
   if (radiusPixels < 1.0) {
-    imageStore(rawVisibility, pixel, vec4(1.0));
+    imageStore(rawVisibility, pixel, vec4(kAmbientOcclusionRawScale));
     return;
   }
   float falloffRange = 0.615 * push.radius;
@@ -73,12 +74,25 @@ void main() {
     for (uint stepIndex = 0u; stepIndex < kAmbientOcclusionSteps; ++stepIndex) {
       float s = (float(stepIndex) + stepOffset) / float(kAmbientOcclusionSteps);
       s *= s;
-      ivec2 offset = ivec2(round(screenDirection * (1.0 + s * (radiusPixels - 1.0))));
+      vec2 offset = screenDirection * (1.0 + s * (radiusPixels - 1.0));
       for (int side = 0; side < 2; ++side) {
-        ivec2 samplePixel = clamp(side == 0 ? pixel + offset : pixel - offset, ivec2(0), size - 1);
-        float sampleDepth = texelFetch(depthTexture, samplePixel, 0).r;
+        // The exact point on the slice's screen line (rounding it to a pixel centre would leave the slice
+        // plane and make an open plane occlude itself); reverse-Z depth is affine in screen space on a plane,
+        // so bilinear depth is exact there. Across a depth edge (the four texels not affine: the diagonals'
+        // sums more than 1% apart, or one more than twice as far as another) the nearest texel stands
+        // instead of a blend of the two surfaces. Off screen nothing is known: no occluder.
+        vec2 samplePoint = vec2(pixel) + 0.5 + (side == 0 ? offset : -offset);
+        if (any(lessThan(samplePoint, vec2(0.5))) || any(greaterThan(samplePoint, vec2(size) - 0.5))) continue;
+        vec4 depths = textureGather(depthTexture, samplePoint * frame.viewport.zw, 0);  // (-+, ++, +-, --)
+        vec2 f = fract(samplePoint - 0.5);
+        float sampleDepth = mix(mix(depths.w, depths.z, f.x), mix(depths.x, depths.y, f.x), f.y);
+        float nearest = max(max(depths.x, depths.y), max(depths.z, depths.w));
+        float farthest = min(min(depths.x, depths.y), min(depths.z, depths.w));
+        if (abs(depths.w + depths.y - depths.x - depths.z) > 0.01 * nearest || farthest < 0.5 * nearest) {
+          sampleDepth = f.y < 0.5 ? (f.x < 0.5 ? depths.w : depths.z) : (f.x < 0.5 ? depths.x : depths.y);
+        }
         if (sampleDepth <= 0.0) continue;  // the background occludes nothing
-        vec3 delta = viewPosition(vec2(samplePixel) + 0.5, sampleDepth) - position;
+        vec3 delta = viewPosition(samplePoint, sampleDepth) - position;
         float distance = length(delta);
         if (distance <= 0.0) continue;
         float weight = clamp(distance * falloffMultiplier + falloffAdd, 0.0, 1.0);
@@ -97,5 +111,7 @@ void main() {
     visibility += projectedLength * (arc0 + arc1);
   }
   visibility /= float(kAmbientOcclusionSlices);
-  imageStore(rawVisibility, pixel, vec4(clamp(visibility, 0.0, 1.0)));
+  // One pixel's few slices are not the hemisphere: an unoccluded plane's slices give up to pi/2 each,
+  // averaging to 1 only over directions (the denoise's window). Stored at half scale so nothing clips.
+  imageStore(rawVisibility, pixel, vec4(clamp(visibility * kAmbientOcclusionRawScale, 0.0, 1.0)));
 }
