@@ -8,14 +8,13 @@
 SHARED_BEGIN
 
 // GTAO: slices (screen-space directions) per pixel, and depth samples on each side of a slice. The slice
-// rotation and the step offsets vary over a 4x4 pixel pattern, so the 4x4 denoise sees 16x the slices.
+// rotation and the step offsets vary over a 4x4 pixel pattern, so the denoise's 4x4 window (aligned with
+// the pattern: every offset once) sees 16x the slices.
 SHARED_CONST(uint, kAmbientOcclusionSlices, 2u);
 SHARED_CONST(uint, kAmbientOcclusionSteps, 4u);
 // The raw (per-pixel) visibility is stored times this: a pixel's slices alone reach up to pi/2 on an open
 // surface (only their average over directions is the hemisphere's 1), and the r8 target must not clip them.
 SHARED_CONST(float, kAmbientOcclusionRawScale, 0.5f);
-// The side of the denoise's square window (aligned with the 4x4 pattern: every pattern offset once).
-SHARED_CONST(uint, kAmbientOcclusionDenoiseSize, 4u);
 
 // Set 1 of both shaders (set 0 is the frame: camera matrices and viewport).
 SHARED_CONST(uint, kAmbientOcclusionDepthBinding, 0u);   // depth, reverse Z (sampled)

@@ -29,7 +29,7 @@ Result<RenderTargets> RenderTargets::create(gpu::GpuContext& context, VkExtent2D
        "hdr"},
   };
   descriptions.push_back({&targets.ambientOcclusion_, VK_FORMAT_R8_UNORM,
-                          VK_IMAGE_USAGE_SAMPLED_BIT |
+                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
                               (ambientOcclusionStorage ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
                           "ambient occlusion"});
   if (visibilityBuffer) {
@@ -81,8 +81,10 @@ void RenderTargets::importInto(frame::RenderGraph& graph, passes::FrameTargets& 
       continue;
     }
     frame::AccessState initial = lastStates_[index];
-    // Fully rewritten every frame, except the shadow map's cached cascades.
-    if (!(keepShadowMap && list[index].image == &shadowMap_)) initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    // Fully rewritten every frame, except the shadow map's cached cascades and the ambient occlusion target,
+    // which the lighting samples also on frames no pass writes it (it then holds 1s: Renderer::buildFrame).
+    const bool kept = (keepShadowMap && list[index].image == &shadowMap_) || list[index].image == &ambientOcclusion_;
+    if (!kept) initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;
     target.handle = graph.importImage({.name = image.name(), .image = image.handle(), .range = image.fullRange(),
                                        .initial = initial});
     target.image = image.handle();

@@ -42,7 +42,9 @@ class RenderTargets {
   VkExtent2D extent_{};
   gpu::Image depth_, albedo_, normal_, parameters_, emissive_, hdr_, shadowMap_;
   gpu::Image visibility_;  // empty without the visibility path
-  gpu::Image ambientOcclusion_;  // R8_UNORM; sampled by the lighting even where no pass writes it (unread then)
+  // R8_UNORM; the lighting samples it every frame (reads it only with AO on), so it keeps its layout and
+  // contents from frame to frame; the renderer clears it to 1 once after creation.
+  gpu::Image ambientOcclusion_;
   std::vector<gpu::UniqueImageView> cascadeViews_;
   std::vector<frame::AccessState> lastStates_;  // in targetList() order
 };

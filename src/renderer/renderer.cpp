@@ -156,6 +156,8 @@ Status Renderer::resize(VkExtent2D extent) {
   targets_ = std::move(targets).value();
   shadowCache_.invalidate();
   bloomPass_.releaseLevels();  // reallocated for the new extent by the next frame with bloom on
+  exposurePass_.forgetTargets();  // its set names the hdr target
+  ambientOcclusionDefined_ = false;
   // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
   frame::RenderGraph scratch;
   targets_.importInto(scratch, frameTargets_);
@@ -335,7 +337,17 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   if (ambientOcclusionRan_) {
     ambientOcclusionPass_->addTo(graph, frameTargets_, passFrame_,
                                  {.radius = settings.ambientOcclusionRadius, .strength = settings.ambientOcclusionStrength});
+  } else if (!ambientOcclusionDefined_) {
+    // The lighting samples the target (unread with AO off): give it a layout and contents once.
+    const passes::TargetImage& target = frameTargets_.ambientOcclusion;
+    graph.addPass("ambient occlusion clear", {{target.handle, frame::Use::TransferDestination}}, {},
+                  [image = target.image](VkCommandBuffer commandBuffer) {
+                    const VkClearColorValue one{.float32 = {1.0f, 1.0f, 1.0f, 1.0f}};
+                    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                    vkCmdClearColorImage(commandBuffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
+                  });
   }
+  ambientOcclusionDefined_ = true;
   lightingPass_.addTo(graph, frameTargets_, passFrame_,
                       settings.lighting == LightingPath::Compute ? passes::LightingPass::Path::Compute
                                                                  : passes::LightingPass::Path::Fragment);

@@ -115,6 +115,7 @@ class Renderer {
   std::optional<passes::AmbientOcclusionPass> ambientOcclusionPass_;
   passes::ExposurePass exposurePass_;
   bool ambientOcclusionRan_ = false;  // the last buildFrame() added the ambient occlusion passes
+  bool ambientOcclusionDefined_ = false;  // the target has been written (cleared or computed) since creation
   bool exposureRan_ = false;          // the last buildFrame() imported the exposure state
   passes::TonemapPass tonemapPass_;
   std::optional<passes::VisibilityPass> visibilityPass_;

@@ -81,6 +81,14 @@ class SynchronizationValidationTest : public GpuTest {
     bloom.bloomStrength = 0.3f;
     renderer::RenderSettings bloomFragment = bloom;
     bloomFragment.lighting = renderer::LightingPath::Fragment;
+    // passes/ambient_occlusion and passes/exposure: the AO target between its passes and the lighting, the
+    // histogram and exposure state carried from frame to frame, read by either tone map.
+    renderer::RenderSettings occlusionExposure;
+    occlusionExposure.ambientOcclusion = true;
+    occlusionExposure.autoExposure = true;
+    renderer::RenderSettings occlusionExposureFragment = occlusionExposure;
+    occlusionExposureFragment.lighting = renderer::LightingPath::Fragment;
+    occlusionExposureFragment.gbuffer = renderer::GBufferPath::Visibility;
     const Variant variants[] = {
         {"compute lighting", compute, 0},
         {"fragment lighting", fragment, 0},
@@ -92,6 +100,8 @@ class SynchronizationValidationTest : public GpuTest {
         {"visibility G-buffer, fragment lighting, no shadow cache, 200 point lights", visibilityFragment, 200},
         {"bloom, compute lighting", bloom, 0},
         {"bloom, fragment lighting (fragment tone map)", bloomFragment, 0},
+        {"ambient occlusion + automatic exposure, compute lighting", occlusionExposure, 0},
+        {"ambient occlusion + automatic exposure, fragment lighting, visibility G-buffer", occlusionExposureFragment, 0},
     };
     std::printf("%s: upload and bake %.1f s\n", scene.name.c_str(), secondsSince(start));
     for (const Variant& variant : variants) {
@@ -106,6 +116,7 @@ class SynchronizationValidationTest : public GpuTest {
     const VkExtent2D resized{extent.width / 2 + 3, extent.height / 2 + 1};  // odd sizes: partial tiles
     ASSERT_TRUE(render.session->resize(resized).ok());
     const output::ReadbackImage image = render.session->render(3, camera, compute);
+    (void)render.session->render(2, camera, occlusionExposure);  // the AO targets resized with the others
     EXPECT_EQ(image.width, resized.width);
     (void)render.session->render(2, camera, visibility);  // the tile list resized with the targets
     (void)render.session->render(2, camera, bloom);       // the bloom levels reallocated for odd sizes

@@ -39,6 +39,8 @@ class ExposurePass {
   // Adds "exposure histogram" of `hdr` and "exposure adapt" (and, on the first use, "exposure reset").
   // importState() must have been called on this graph first.
   void addTo(frame::RenderGraph& graph, const TargetImage& hdr, VkExtent2D extent, const ExposureSettings& settings);
+  // The targets changed (no frame in flight): the next addTo() rewrites the set for its hdr view.
+  void forgetTargets() { hdrView_ = VK_NULL_HANDLE; }
   // Starts the adaptation over from the initial state on the next addTo().
   void reset() { initialized_ = false; }
   // After the graph ran: remembers the buffers' final states for the next frame's imports.
