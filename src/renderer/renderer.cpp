@@ -134,6 +134,9 @@ Status Renderer::initialize(const RendererOptions& options) {
                                              exposurePass_.stateBuffer());
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
+  auto skinning = passes::SkinningPass::create(context_, scene_, options.framesInFlight);
+  if (!skinning) return skinning.error();
+  skinningPass_ = std::move(skinning).value();
   auto bloom = passes::BloomPass::create(context_);
   if (!bloom) return bloom.error();
   bloomPass_ = std::move(bloom).value();
@@ -324,6 +327,14 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   targets_.importInto(graph, frameTargets_, keepShadowMap);
   frameTargets_.output = output;
 
+  // Skinning and morph targets first: every pass below that reads vertices declares reading its output.
+  passFrame_.vertices = {};
+  passFrame_.previousPositions = {};
+  if (skinningPass_) {
+    const passes::SkinningPass::Handles posed = skinningPass_->addTo(graph, slot);
+    passFrame_.vertices = posed.vertices;
+    passFrame_.previousPositions = posed.previousPositions;
+  }
   shadowPass_.addTo(graph, frameTargets_, passFrame_, shadows);
   gbufferPath_ = settings.gbuffer == GBufferPath::Visibility && visibilityPass_ ? GBufferPath::Visibility : GBufferPath::Raster;
   if (gbufferPath_ == GBufferPath::Visibility) {
@@ -377,6 +388,7 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {
   targets_.rememberStates(graph, frameTargets_);
   bloomPass_.finishFrame(graph);
+  if (skinningPass_) skinningPass_->finishFrame(graph);
   if (ambientOcclusionRan_) ambientOcclusionPass_->finishFrame(graph);
   if (exposureRan_) exposurePass_.finishFrame(graph);
   if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
