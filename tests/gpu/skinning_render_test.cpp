@@ -191,9 +191,9 @@ TEST_F(SkinningRenderTest, AMorphWeightOfZeroWritesTheBaseMeshExactly) {
   for (scene::Mesh& mesh : plain.meshes) {
     mesh.morphTargetCount = 0;
     mesh.weights.clear();
-    for (scene::Primitive& primitive : mesh.primitives) {
-      primitive.morphTargetCount = 0;
-      primitive.morphDeltaBounds.clear();
+    for (scene::Primitive& plainPrimitive : mesh.primitives) {
+      plainPrimitive.morphTargetCount = 0;
+      plainPrimitive.morphDeltaBounds.clear();
     }
   }
   plain.morphDeltas.clear();
