@@ -20,9 +20,11 @@ struct AccumulatePushConstants {
 SHARED_CHECK(AccumulatePushConstants, 16);
 
 // fxaa.comp, set 1 (set 0 is the frame set: exposure and tone mapper for the perceptual luma): the HDR
-// image sampled bilinearly, and the anti-aliased HDR image written.
+// image sampled bilinearly, the anti-aliased HDR image written, and the ExposureState buffer
+// (passes/exposure), read for the luma's exposure only with kFlagAutoExposure.
 SHARED_CONST(uint, kFxaaSourceBinding, 0u);
 SHARED_CONST(uint, kFxaaTargetBinding, 1u);
+SHARED_CONST(uint, kFxaaExposureBinding, 2u);
 
 struct FxaaPushConstants {
   vec2 texelSize;           // 1 / extent

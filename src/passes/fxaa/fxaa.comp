@@ -2,26 +2,31 @@
 // FXAA 3.11 (Timothy Lottes, NVIDIA 2011), the quality path (FxaaPixelShader with FXAA_PC = 1) at preset 39
 // (12 search steps: 1, 1, 1, 1, 1, 1.5, 2, 2, 2, 2, 4, 8 texels), rewritten from its published algorithm.
 // It runs on the linear HDR image, before tone mapping, but detects and measures edges in perceptual
-// space: luma(c) = sqrt of the Rec. 601 luma of the tone-mapped colour (this frame's exposure and
-// operator, lib/tonemap.glsl), the gamma-like space FXAA's thresholds are tuned for. The blend itself (one
+// space: luma(c) = sqrt of the Rec. 601 luma of the tone-mapped colour (this frame's exposure, fixed or
+// automatic, and operator, lib/tonemap.glsl), the gamma-like space FXAA's thresholds are tuned for. The blend itself (one
 // bilinear tap moved across the edge) is in linear HDR, so the tone map afterwards sees an anti-aliased
 // image. One invocation per pixel; the output is a separate image (the taps read neighbours).
 #extension GL_EXT_scalar_block_layout : require
 #include "lib/frame.glsl"
 #include "lib/tonemap.glsl"
 #include "shared/antialiasing_types.h"
+#include "shared/exposure_types.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 1, binding = kFxaaSourceBinding) uniform sampler2D source;  // bilinear, clamp to edge
 layout(set = 1, binding = kFxaaTargetBinding, rgba16f) uniform writeonly image2D target;
+layout(set = 1, binding = kFxaaExposureBinding, scalar) readonly buffer ExposureBlock { ExposureState exposureState; };
 layout(push_constant, scalar) uniform Push { FxaaPushConstants push; };
 
 const int kSteps = 12;
 const float kStepSizes[kSteps] = float[](1.0, 1.0, 1.0, 1.0, 1.0, 1.5, 2.0, 2.0, 2.0, 2.0, 4.0, 8.0);
 
+// The exposure the tone map will apply: automatic (passes/exposure) or the frame's fixed one.
+float exposure = 1.0;
+
 float perceptualLuma(vec3 color) {
-  vec3 mapped = clamp(applyTonemap(frame.tonemapper, max(color, vec3(0.0)) * frame.environment.w), 0.0, 1.0);
+  vec3 mapped = clamp(applyTonemap(frame.tonemapper, max(color, vec3(0.0)) * exposure), 0.0, 1.0);
   return sqrt(dot(mapped, vec3(0.299, 0.587, 0.114)));
 }
 
@@ -141,5 +146,6 @@ vec4 fxaa(vec2 posM) {
 void main() {
   ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
   if (any(greaterThanEqual(pixel, imageSize(target)))) return;
+  exposure = (frame.flags & kFlagAutoExposure) != 0u ? exposureState.multiplier : frame.environment.w;
   imageStore(target, pixel, fxaa((vec2(pixel) + 0.5) * push.texelSize));
 }

@@ -5,9 +5,10 @@
 
 namespace salamander::passes {
 
-Result<FxaaPass> FxaaPass::create(gpu::GpuContext& context, const SharedLayouts& layouts) {
+Result<FxaaPass> FxaaPass::create(gpu::GpuContext& context, const SharedLayouts& layouts, VkBuffer exposureState) {
   FxaaPass pass;
   pass.context_ = &context;
+  pass.exposureState_ = exposureState;
   pass.sampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_LINEAR,
                                                .minFilter = VK_FILTER_LINEAR,
                                                .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
@@ -18,7 +19,8 @@ Result<FxaaPass> FxaaPass::create(gpu::GpuContext& context, const SharedLayouts&
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   pass.table_ = gpu::DescriptorTable(context,
                                      {{shared::kFxaaSourceBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},
-                                      {shared::kFxaaTargetBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute}},
+                                      {shared::kFxaaTargetBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute},
+                                      {shared::kFxaaExposureBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, compute}},
                                      1, "fxaa");
   pass.layout_ = gpu::createPipelineLayout(context, {layouts.frame, pass.table_.layout()},
                                            sizeof(shared::FxaaPushConstants), "fxaa layout");
@@ -36,7 +38,7 @@ void FxaaPass::release() {
 }
 
 Result<TargetImage> FxaaPass::addTo(frame::RenderGraph& graph, const TargetImage& hdr, VkExtent2D extent,
-                                    const PassFrame& frame) {
+                                    const PassFrame& frame, frame::BufferHandle exposure) {
   if (extent.width != extent_.width || extent.height != extent_.height || hdr.view != hdrView_) {
     // The first frame with FXAA or one after a resize (no frame in flight): (re)allocate and rewrite.
     release();
@@ -53,7 +55,8 @@ Result<TargetImage> FxaaPass::addTo(frame::RenderGraph& graph, const TargetImage
         gpu::imageWrite(shared::kFxaaSourceBinding, hdr.view, sampler_.get(),
                         frame::accessState(frame::Use::SampledCompute).layout),
         gpu::imageWrite(shared::kFxaaTargetBinding, output_.view(), VK_NULL_HANDLE,
-                        frame::accessState(frame::Use::StorageWriteCompute).layout)};
+                        frame::accessState(frame::Use::StorageWriteCompute).layout),
+        gpu::bufferWrite(shared::kFxaaExposureBinding, exposureState_)};
     if (set_ == VK_NULL_HANDLE) {
       set_ = table_.allocate(writes, "fxaa set");
     } else {
@@ -71,7 +74,9 @@ Result<TargetImage> FxaaPass::addTo(frame::RenderGraph& graph, const TargetImage
       .padding0 = 0,
       .padding1 = 0,
       .padding2 = 0};
-  graph.addPass("fxaa", {{hdr.handle, frame::Use::SampledCompute}, {handle_, frame::Use::StorageWriteCompute}}, {},
+  std::vector<frame::BufferUse> buffers;
+  if (exposure.valid()) buffers.push_back({exposure, frame::Use::StorageBufferReadCompute});
+  graph.addPass("fxaa", {{hdr.handle, frame::Use::SampledCompute}, {handle_, frame::Use::StorageWriteCompute}}, buffers,
                 [this, push, extent, &frame](VkCommandBuffer commandBuffer) {
                   vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_.get());
                   const VkDescriptorSet sets[2] = {frame.frameSet, set_};

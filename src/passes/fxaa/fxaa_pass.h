@@ -18,20 +18,24 @@ namespace salamander::passes {
 
 class FxaaPass {
  public:
-  static Result<FxaaPass> create(gpu::GpuContext& context, const SharedLayouts& layouts);
+  // `exposureState`: the ExposureState buffer (passes/exposure), read with kFlagAutoExposure; it must
+  // outlive the pass.
+  static Result<FxaaPass> create(gpu::GpuContext& context, const SharedLayouts& layouts, VkBuffer exposureState);
 
   // Frees the output (no frame in flight, e.g. on resize); the next addTo() allocates it for its extent.
   void release();
   // Adds the pass reading `hdr` (`extent`) and returns the anti-aliased image, for the tone map to read.
+  // `exposure`: this graph's ExposureState handle when automatic exposure ran (invalid: not read).
   // Fails only when the allocation fails.
   Result<TargetImage> addTo(frame::RenderGraph& graph, const TargetImage& hdr, VkExtent2D extent,
-                            const PassFrame& frame);
+                            const PassFrame& frame, frame::BufferHandle exposure = {});
   void finishFrame(const frame::RenderGraph& graph);
   [[nodiscard]] VkDeviceSize bytes() const { return output_.handle() != VK_NULL_HANDLE ? output_.sizeInMemory() : 0; }
 
  private:
   gpu::GpuContext* context_ = nullptr;
   gpu::UniqueSampler sampler_;  // bilinear, clamp to edge (FXAA's taps between texels)
+  VkBuffer exposureState_ = VK_NULL_HANDLE;
   gpu::DescriptorTable table_;
   gpu::UniquePipelineLayout layout_;
   gpu::UniquePipeline pipeline_;

@@ -17,18 +17,23 @@ namespace salamander::passes {
 
 class TonemapPass {
  public:
+  // `exposureState`: the ExposureState buffer (passes/exposure) read instead of the frame's exposure when
+  // kFlagAutoExposure is set; it must outlive the pass.
   static Result<TonemapPass> create(gpu::GpuContext& context, const SharedLayouts& layouts, VkFormat outputFormat,
-                                    std::uint32_t framesInFlight);
+                                    std::uint32_t framesInFlight, VkBuffer exposureState);
   // Forgets the sets' views (targets recreated, no frame in flight): every slot's sets are rewritten on use.
   void bindTargets(const FrameTargets& targets);
   // Tone maps `input` (targets.hdr, or the anti-aliased copy of it: passes/fxaa) into targets.output.
   // `preferCompute`: the compute path where targets.output has a storage view (else the fragment path).
   // Rewrites this slot's set when its input or output view changed (the slot's last frame has completed).
+  // `exposure`: this graph's handle of the ExposureState buffer when automatic exposure runs (invalid:
+  // the fixed exposure, the buffer is not read).
   void addTo(frame::RenderGraph& graph, const FrameTargets& targets, const PassFrame& frame, bool preferCompute,
-             const TargetImage& input);
+             const TargetImage& input, frame::BufferHandle exposure = {});
 
  private:
   gpu::UniqueSampler sampler_;
+  VkBuffer exposureState_ = VK_NULL_HANDLE;
   gpu::DescriptorTable table_;
   // The fragment path: per frame slot a set of the input, and the input view it holds.
   std::vector<VkDescriptorSet> sets_;
