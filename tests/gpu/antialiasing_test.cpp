@@ -292,7 +292,13 @@ TEST_F(AntiAliasingSynchronizationTest, FxaaAndSupersamplingThroughAResize) {
       (void)render.session->renderSupersampled(4, camera, both);
     }
   }
+  // FXAA reads the automatic exposure's state buffer; with ambient occlusion too.
+  renderer::RenderSettings automatic = fxaa;
+  automatic.autoExposure = true;
+  automatic.ambientOcclusion = true;
+  (void)render.session->render(3, camera, automatic);
   ASSERT_TRUE(render.session->resize({61, 37}).ok());
+  (void)render.session->render(2, camera, automatic);
   (void)render.session->renderSupersampled(3, camera, both);
   const output::ReadbackImage image = render.session->render(3, camera, fxaa);
   EXPECT_EQ(image.width, 61u);
