@@ -594,6 +594,29 @@ TEST(CommandLine, GpuMemoryExhaustionExitsWithAMessage) {
 }
 
 // --animation is checked against the file's animations; --time must be finite; --stats reports the pose.
+// Anti-aliasing options (issue 16): --supersample renders N accumulated frames headless and refuses what it
+// cannot combine with; --aa takes none or fxaa.
+TEST(CommandLine, AntiAliasingOptions) {
+  SKIP_WITHOUT_SALAMANDER();
+  const fs::path directory = scratchDirectory();
+  const std::vector<std::string> small = {"--size", "32x32", "--env-size", "16", "--shadow-resolution", "64"};
+  auto with = [&](std::vector<std::string> arguments) {
+    arguments.insert(arguments.end(), small.begin(), small.end());
+    arguments.insert(arguments.end(), {"--out", (directory / "out.png").string()});
+    return arguments;
+  };
+  const ProcessRun supersampled = runSalamander(with({"--headless", "--supersample", "3", "--aa", "fxaa", "--sample-viewer"}));
+  ASSERT_EQ(supersampled.exitCode, 0) << supersampled.output;
+  EXPECT_CONTAINS(supersampled.output, "rendered 3 frames");
+  EXPECT_CONTAINS(supersampled.output, "accumulate");
+  EXPECT_CONTAINS(supersampled.output, "fxaa");
+  EXPECT_TRUE(fs::exists(directory / "out.png"));
+  expectCleanFailure(runSalamander(with({"--headless", "--supersample", "2", "--frames", "2"})), "--frames");
+  expectCleanFailure(runSalamander(with({"--supersample", "2"})), "--headless");
+  expectCleanFailure(runSalamander(with({"--headless", "--supersample", "0"})), "--supersample");
+  expectCleanFailure(runSalamander(with({"--headless", "--aa", "smaa"})), "--aa smaa");
+}
+
 TEST(CommandLine, AnimationOptions) {
   SKIP_WITHOUT_SALAMANDER();
   const fs::path directory = scratchDirectory();
