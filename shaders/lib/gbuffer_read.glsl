@@ -52,6 +52,13 @@ vec3 debugColor(Surface surface, float depth, uint lightCount) {
     }
     case kViewIrradiance: return texture(irradianceMap, environmentDirection(surface.normal)).rgb;
     case kViewLightCount: return heatMap(float(lightCount) / 64.0);
+    // A material without the extension: no coat, no sheen, the core dielectric F0 (KHR_materials_*).
+    case kViewClearcoat: return vec3(0.0);
+    case kViewClearcoatRoughness: return vec3(0.0);
+    case kViewClearcoatNormal: return surface.normal * 0.5 + 0.5;
+    case kViewSpecular: return vec3(0.04);
+    case kViewSheen: return vec3(0.0);
+    case kViewSheenRoughness: return vec3(0.0);
   }
   return vec3(1, 0, 1);
 }

@@ -23,6 +23,14 @@ SHARED_CONST(uint, kViewEmissive, 8u);
 SHARED_CONST(uint, kViewShadowCascades, 9u);
 SHARED_CONST(uint, kViewIrradiance, 10u);
 SHARED_CONST(uint, kViewLightCount, 11u);
+// The KHR_materials_* views: drawn by the forward materials pass on the materials with an extension; the
+// deferred pixels show the value a material without the extension has (lib/gbuffer_read.glsl).
+SHARED_CONST(uint, kViewClearcoat, 12u);           // clearcoat factor (texture included)
+SHARED_CONST(uint, kViewClearcoatRoughness, 13u);
+SHARED_CONST(uint, kViewClearcoatNormal, 14u);     // n * 0.5 + 0.5
+SHARED_CONST(uint, kViewSpecular, 15u);            // dielectric F0 * specular weight
+SHARED_CONST(uint, kViewSheen, 16u);               // sheen colour
+SHARED_CONST(uint, kViewSheenRoughness, 17u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);

@@ -5,9 +5,10 @@
 namespace salamander::renderer {
 
 namespace {
-constexpr std::array<const char*, 12> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+constexpr std::array<const char*, 18> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
                                                     "depth",  "position", "ao",     "emissive",        "shadow-cascades",
-                                                    "irradiance", "light-count"};
+                                                    "irradiance", "light-count", "clearcoat", "clearcoat-roughness",
+                                                    "clearcoat-normal", "specular", "sheen", "sheen-roughness"};
 constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
 
 template <std::size_t N>

@@ -72,7 +72,8 @@ Status Renderer::initialize(const RendererOptions& options) {
                                                  .name = "shadow comparison sampler"});
   const passes::SharedLayouts layouts{.frame = frameTable_.layout(),
                                       .material = scene_.materialTable.layout(),
-                                      .environment = environmentTable_.layout()};
+                                      .environment = environmentTable_.layout(),
+                                      .extensions = scene_.extensionTable.layout()};
 
   // Lights: the scene's punctual lights (directional ones become the sun, chosen by the caller).
   for (const scene::Light& light : scene_.lights) {
@@ -122,6 +123,9 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto forward = passes::ForwardBlendPass::create(context_, layouts);
   if (!forward) return forward.error();
   forwardPass_ = std::move(forward).value();
+  auto forwardMaterials = passes::ForwardMaterialsPass::create(context_, layouts);
+  if (!forwardMaterials) return forwardMaterials.error();
+  forwardMaterialsPass_ = std::move(forwardMaterials).value();
   auto tonemap = passes::TonemapPass::create(context_, layouts, options.outputFormat, options.framesInFlight);
   if (!tonemap) return tonemap.error();
   tonemapPass_ = std::move(tonemap).value();
@@ -254,6 +258,7 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
 void Renderer::collectDraws(const CameraState& camera) {
   passFrame_.opaqueDraws.clear();
   passFrame_.blendDraws.clear();
+  passFrame_.extensionDraws.clear();
   const Frustum frustum = frustumFrom(uniforms_.viewProjection, camera.zfar <= 0.0f);
   auto distanceSquared = [&](const upload::GpuDraw* draw) {
     const glm::vec3 offset = draw->worldBounds.center() - camera.eye;
@@ -270,6 +275,9 @@ void Renderer::collectDraws(const CameraState& camera) {
             [&](auto a, auto b) { return distanceSquared(a) < distanceSquared(b); });
   std::sort(passFrame_.blendDraws.begin(), passFrame_.blendDraws.end(),
             [&](auto a, auto b) { return distanceSquared(a) > distanceSquared(b); });
+  for (const upload::GpuDraw* draw : passFrame_.opaqueDraws) {
+    if (draw->shadingExtensions) passFrame_.extensionDraws.push_back(draw);
+  }
   passFrame_.cascadeDraws.assign(shared::kCascadeCount, {});
   for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
     // The cascade box spans the whole scene along the light, so casters outside the view still cast.
@@ -323,6 +331,7 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   // Compute lighting writes the background itself (lib/background.glsl): 0.62 ms less at 4K where the sky
   // fills the view (the default scene, docs/PERF.md run 7).
   if (settings.lighting != LightingPath::Compute) skyboxPass_.addTo(graph, frameTargets_, passFrame_);
+  forwardMaterialsPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
   // Bloom on the final HDR image only (debug views show their buffers untouched); nothing at strength 0.
   const float bloomStrength = settings.debugView == shared::kViewFinal ? settings.bloomStrength : 0.0f;

@@ -18,6 +18,7 @@
 #include "passes/common/pass_frame.h"
 #include "passes/depth_prepass/depth_prepass.h"
 #include "passes/forward_blend/forward_pass.h"
+#include "passes/forward_materials/forward_materials_pass.h"
 #include "passes/gbuffer/gbuffer_pass.h"
 #include "passes/ibl_bake/environment.h"
 #include "passes/lighting/lighting_pass.h"
@@ -103,6 +104,7 @@ class Renderer {
   passes::LightingPass lightingPass_;
   passes::SkyboxPass skyboxPass_;
   passes::ForwardBlendPass forwardPass_;
+  passes::ForwardMaterialsPass forwardMaterialsPass_;
   passes::BloomPass bloomPass_;
   passes::TonemapPass tonemapPass_;
   std::optional<passes::VisibilityPass> visibilityPass_;

@@ -117,8 +117,10 @@ bool validateScene(const CpuScene& scene, std::string* problem) {
   }
   for (std::size_t index = 0; index < scene.materials.size(); ++index) {
     const Material& material = scene.materials[index];
-    for (const TextureSlot* slot : {&material.baseColor, &material.metallicRoughness, &material.normal,
-                                    &material.occlusion, &material.emissive}) {
+    std::vector<const TextureSlot*> slots;
+    for (const MaterialTextureSlot& slot : materialTextureSlots(material)) slots.push_back(slot.slot);
+    for (const MaterialTextureSlot& slot : extensionTextureSlots(material)) slots.push_back(slot.slot);
+    for (const TextureSlot* slot : slots) {
       if (!indexValid(slot->texture, scene.textures.size())) {
         return fail(problem, fmt::format("material {}: texture {} out of range", index, slot->texture));
       }

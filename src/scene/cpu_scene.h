@@ -114,6 +114,32 @@ struct TextureSlot {
   TextureTransform transform;
 };
 
+// The KHR_materials_* shading extensions of one material (scene/gltf_materials.cpp reads them, clamped to
+// their valid ranges). A material with none of them (`any()` false) renders exactly as before: only the
+// materials with one go through the forward materials pass (passes/forward_materials).
+struct MaterialExtensions {
+  bool unlit = false;     // KHR_materials_unlit: base colour * vertex colour, no lighting
+  bool specular = false;  // KHR_materials_ior and/or KHR_materials_specular
+  bool clearcoat = false; // KHR_materials_clearcoat
+  bool sheen = false;     // KHR_materials_sheen
+  float ior = 1.5f;       // >= 1
+  float specularFactor = 1.0f;            // >= 0
+  glm::vec3 specularColorFactor{1.0f};    // >= 0
+  TextureSlot specularTexture;            // A channel
+  TextureSlot specularColorTexture;       // sRGB RGB
+  float clearcoatFactor = 0.0f;           // [0, 1]
+  float clearcoatRoughnessFactor = 0.0f;  // [0, 1]
+  float clearcoatNormalScale = 1.0f;
+  TextureSlot clearcoatTexture;           // R channel
+  TextureSlot clearcoatRoughnessTexture;  // G channel
+  TextureSlot clearcoatNormalTexture;
+  glm::vec3 sheenColorFactor{0.0f};       // [0, 1]
+  float sheenRoughnessFactor = 0.0f;      // [0, 1]
+  TextureSlot sheenColorTexture;          // sRGB RGB
+  TextureSlot sheenRoughnessTexture;      // A channel
+  [[nodiscard]] bool any() const { return unlit || specular || clearcoat || sheen; }
+};
+
 struct Material {
   std::string name;
   glm::vec4 baseColorFactor{1.0f};
@@ -131,6 +157,7 @@ struct Material {
   TextureSlot normal;
   TextureSlot occlusion;  // R channel
   TextureSlot emissive;
+  MaterialExtensions extensions;
 };
 
 // A material's five texture slots in the order of their descriptor bindings, each with the colour space
@@ -146,6 +173,19 @@ inline std::array<MaterialTextureSlot, 5> materialTextureSlots(const Material& m
            {&material.normal, ColorSpace::Linear},
            {&material.occlusion, ColorSpace::Linear},
            {&material.emissive, ColorSpace::Srgb}}};
+}
+
+// The extension texture slots in the order of their descriptor bindings in the extension set
+// (shaders/shared/material_extension_types.h), each with its colour space, as materialTextureSlots.
+inline std::array<MaterialTextureSlot, 7> extensionTextureSlots(const Material& material) {
+  const MaterialExtensions& e = material.extensions;
+  return {{{&e.specularTexture, ColorSpace::Linear},
+           {&e.specularColorTexture, ColorSpace::Srgb},
+           {&e.clearcoatTexture, ColorSpace::Linear},
+           {&e.clearcoatRoughnessTexture, ColorSpace::Linear},
+           {&e.clearcoatNormalTexture, ColorSpace::Linear},
+           {&e.sheenColorTexture, ColorSpace::Srgb},
+           {&e.sheenRoughnessTexture, ColorSpace::Linear}}};
 }
 
 // A triangle list inside the global vertex/index arrays. Indices are relative to vertexOffset.

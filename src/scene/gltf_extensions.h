@@ -31,6 +31,19 @@ inline constexpr std::array kGltfExtensions = {
                   "point, spot and directional lights (scene/gltf_nodes.cpp)"},
     GltfExtension{"KHR_materials_emissive_strength", GltfExtensionSupport::Implemented,
                   "emissive strength multiplier (scene/gltf_materials.cpp)"},
+    GltfExtension{"KHR_materials_unlit", GltfExtensionSupport::Implemented,
+                  "unlit materials: base colour times vertex colour (scene/gltf_materials.cpp, "
+                  "passes/forward_materials)"},
+    GltfExtension{"KHR_materials_ior", GltfExtensionSupport::Implemented,
+                  "the dielectric F0 from the index of refraction (passes/forward_materials)"},
+    GltfExtension{"KHR_materials_specular", GltfExtensionSupport::Implemented,
+                  "specular strength and colour, factors and textures (passes/forward_materials)"},
+    GltfExtension{"KHR_materials_clearcoat", GltfExtensionSupport::Implemented,
+                  "a clear coat layer over the base: factor, roughness, textures, coat normal "
+                  "(passes/forward_materials)"},
+    GltfExtension{"KHR_materials_sheen", GltfExtensionSupport::Implemented,
+                  "a sheen layer over the base: colour and roughness, factors and textures "
+                  "(passes/forward_materials)"},
     GltfExtension{"KHR_texture_transform", GltfExtensionSupport::Implemented,
                   "UV offset, rotation, scale and texCoord override per texture slot (scene/gltf_materials.cpp)"},
     GltfExtension{"KHR_mesh_quantization", GltfExtensionSupport::Implemented,

@@ -1,5 +1,6 @@
 // glTF samplers, textures and metallic-roughness materials -> CpuScene. Indices into other arrays are
 // checked here (CpuScene's invariant: -1 or in range); an index out of range is a malformed file, an error.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -81,6 +82,8 @@ Wrap wrapOf(int glWrap) {
 
 bool finite(float value) { return std::isfinite(value); }
 
+constexpr float kUnbounded = 3.4e38f;  // the upper end of a factor the specification does not bound
+
 class MaterialConverter {
  public:
   MaterialConverter(const tinygltf::Model& model, Warnings& warnings) : model_(model), warnings_(warnings) {}
@@ -134,11 +137,18 @@ class MaterialConverter {
     SALAMANDER_TRY(slot("emissiveTexture", source.emissiveTexture.index, source.emissiveTexture.texCoord,
                         source.emissiveTexture.extensions, material.emissive));
 
+    SALAMANDER_TRY(readShadingExtensions(source, material.extensions));
+
     const float factors[] = {material.baseColorFactor.r, material.baseColorFactor.g, material.baseColorFactor.b,
                              material.baseColorFactor.a, material.metallicFactor, material.roughnessFactor,
                              material.emissiveFactor.r, material.emissiveFactor.g, material.emissiveFactor.b,
                              material.emissiveStrength, material.normalScale, material.occlusionStrength,
-                             material.alphaCutoff};
+                             material.alphaCutoff, material.extensions.ior, material.extensions.specularFactor,
+                             material.extensions.specularColorFactor.r, material.extensions.specularColorFactor.g,
+                             material.extensions.specularColorFactor.b, material.extensions.clearcoatFactor,
+                             material.extensions.clearcoatRoughnessFactor, material.extensions.clearcoatNormalScale,
+                             material.extensions.sheenColorFactor.r, material.extensions.sheenColorFactor.g,
+                             material.extensions.sheenColorFactor.b, material.extensions.sheenRoughnessFactor};
     for (const float factor : factors) {
       if (!finite(factor)) return makeError("{}: a factor is not finite (or overflows a float)", what_);
     }
@@ -146,6 +156,74 @@ class MaterialConverter {
   }
 
  private:
+  // `value` clamped to [minimum, maximum], with a warning naming the material when it was outside (a value
+  // that is not finite is left for the finite check, which refuses it).
+  float clamped(float value, float minimum, float maximum, const char* what) {
+    if (!std::isfinite(value) || (value >= minimum && value <= maximum)) return value;
+    const float result = std::min(std::max(value, minimum), maximum);
+    warnings_.add(fmt::format("{}: {} {} is out of range [{}, {}]; using {}", what_, what, value, minimum,
+                              maximum == kUnbounded ? std::string("inf") : fmt::format("{}", maximum), result));
+    return result;
+  }
+
+  std::optional<glm::vec3> vec3Member(const tinygltf::Value& object, const char* key) {
+    const tinygltf::Value* value = member(object, key);
+    if (value == nullptr) return std::nullopt;
+    if (!value->IsArray() || value->ArrayLen() != 3 || !value->Get(0).IsNumber() || !value->Get(1).IsNumber() ||
+        !value->Get(2).IsNumber()) {
+      warnings_.add(fmt::format("{}: {} needs 3 numbers; using the default", what_, key));
+      return std::nullopt;
+    }
+    return glm::vec3(static_cast<float>(value->Get(0).GetNumberAsDouble()),
+                     static_cast<float>(value->Get(1).GetNumberAsDouble()),
+                     static_cast<float>(value->Get(2).GetNumberAsDouble()));
+  }
+
+  float factor(const tinygltf::Value& object, const char* key, float fallback, float minimum, float maximum) {
+    return clamped(static_cast<float>(numberMember(object, key).value_or(fallback)), minimum, maximum, key);
+  }
+
+  glm::vec3 colorFactor(const tinygltf::Value& object, const char* key, glm::vec3 fallback, float maximum) {
+    const glm::vec3 value = vec3Member(object, key).value_or(fallback);
+    return {clamped(value.r, 0.0f, maximum, key), clamped(value.g, 0.0f, maximum, key),
+            clamped(value.b, 0.0f, maximum, key)};
+  }
+
+  // KHR_materials_unlit, _ior, _specular, _clearcoat and _sheen: factors clamped to their ranges (with a
+  // warning), textures checked like the core slots (an index out of range fails the load).
+  Status readShadingExtensions(const tinygltf::Material& source, MaterialExtensions& out) {
+    if (extension(source.extensions, "KHR_materials_unlit") != nullptr) out.unlit = true;
+    if (const tinygltf::Value* ior = extension(source.extensions, "KHR_materials_ior")) {
+      out.specular = true;
+      out.ior = factor(*ior, "ior", 1.5f, 1.0f, kUnbounded);
+    }
+    if (const tinygltf::Value* specular = extension(source.extensions, "KHR_materials_specular")) {
+      out.specular = true;
+      out.specularFactor = factor(*specular, "specularFactor", 1.0f, 0.0f, 1.0f);
+      out.specularColorFactor = colorFactor(*specular, "specularColorFactor", glm::vec3(1.0f), kUnbounded);
+      SALAMANDER_TRY(valueSlot("specularTexture", *specular, "specularTexture", out.specularTexture));
+      SALAMANDER_TRY(valueSlot("specularColorTexture", *specular, "specularColorTexture", out.specularColorTexture));
+    }
+    if (const tinygltf::Value* clearcoat = extension(source.extensions, "KHR_materials_clearcoat")) {
+      out.clearcoat = true;
+      out.clearcoatFactor = factor(*clearcoat, "clearcoatFactor", 0.0f, 0.0f, 1.0f);
+      out.clearcoatRoughnessFactor = factor(*clearcoat, "clearcoatRoughnessFactor", 0.0f, 0.0f, 1.0f);
+      SALAMANDER_TRY(valueSlot("clearcoatTexture", *clearcoat, "clearcoatTexture", out.clearcoatTexture));
+      SALAMANDER_TRY(valueSlot("clearcoatRoughnessTexture", *clearcoat, "clearcoatRoughnessTexture",
+                               out.clearcoatRoughnessTexture));
+      SALAMANDER_TRY(valueSlot("clearcoatNormalTexture", *clearcoat, "clearcoatNormalTexture",
+                               out.clearcoatNormalTexture, &out.clearcoatNormalScale));
+    }
+    if (const tinygltf::Value* sheen = extension(source.extensions, "KHR_materials_sheen")) {
+      out.sheen = true;
+      out.sheenColorFactor = colorFactor(*sheen, "sheenColorFactor", glm::vec3(0.0f), 1.0f);
+      out.sheenRoughnessFactor = factor(*sheen, "sheenRoughnessFactor", 0.0f, 0.0f, 1.0f);
+      SALAMANDER_TRY(valueSlot("sheenColorTexture", *sheen, "sheenColorTexture", out.sheenColorTexture));
+      SALAMANDER_TRY(valueSlot("sheenRoughnessTexture", *sheen, "sheenRoughnessTexture", out.sheenRoughnessTexture));
+    }
+    return success();
+  }
+
   Status slot(const char* slotName, int textureIndex, int texCoord, const tinygltf::ExtensionMap& extensions,
               TextureSlot& out) {
     if (textureIndex < 0) return success();
@@ -153,9 +231,40 @@ class MaterialConverter {
       return makeError("{} {}: texture {} does not exist ({} textures)", what_, slotName, textureIndex,
                        model_.textures.size());
     }
+    return fillSlot(slotName, textureIndex, texCoord, extension(extensions, "KHR_texture_transform"), out);
+  }
+
+  // A textureInfo inside an extension object (tinygltf leaves those as plain JSON values): member `key` of
+  // `object`. Absent: no texture. `scale`: the normalTextureInfo's scale, where the slot has one.
+  Status valueSlot(const char* slotName, const tinygltf::Value& object, const char* key, TextureSlot& out,
+                   float* scale = nullptr) {
+    const tinygltf::Value* info = member(object, key);
+    if (info == nullptr) return success();
+    const std::optional<double> index = info->IsObject() ? numberMember(*info, "index") : std::nullopt;
+    if (!index) {
+      warnings_.add(fmt::format("{} {}: not a textureInfo with an index; ignored", what_, slotName));
+      return success();
+    }
+    if (!(*index >= 0.0 && *index <= 2147483647.0) || *index != std::floor(*index)) {
+      return makeError("{} {}: texture index {} is not an index", what_, slotName, *index);
+    }
+    const double texCoord = numberMember(*info, "texCoord").value_or(0.0);
+    if (scale != nullptr) *scale = static_cast<float>(numberMember(*info, "scale").value_or(1.0));
+    const tinygltf::Value* extensions = member(*info, "extensions");
+    const tinygltf::Value* transform = extensions != nullptr ? member(*extensions, "KHR_texture_transform") : nullptr;
+    const int texCoordIndex = texCoord >= 0.0 && texCoord <= 2.0 ? static_cast<int>(texCoord) : 2;
+    if (static_cast<std::size_t>(*index) >= model_.textures.size()) {
+      return makeError("{} {}: texture {} does not exist ({} textures)", what_, slotName, *index,
+                       model_.textures.size());
+    }
+    return fillSlot(slotName, static_cast<int>(*index), texCoordIndex, transform, out);
+  }
+
+  Status fillSlot(const char* slotName, int textureIndex, int texCoord, const tinygltf::Value* transform,
+                  TextureSlot& out) {
     out.texture = textureIndex;
     out.texCoord = texCoord;
-    if (const tinygltf::Value* transform = extension(extensions, "KHR_texture_transform")) {
+    if (transform != nullptr) {
       out.transform.offset = vec2Member(*transform, "offset").value_or(glm::vec2(0.0f));
       out.transform.scale = vec2Member(*transform, "scale").value_or(glm::vec2(1.0f));
       out.transform.rotation = static_cast<float>(numberMember(*transform, "rotation").value_or(0.0));

@@ -202,7 +202,10 @@ std::vector<ColorSpaces> imageColorSpaces(std::span<const Material> materials, s
                                           std::size_t imageCount) {
   std::vector<ColorSpaces> spaces(imageCount, 0);
   for (const Material& material : materials) {
-    for (const MaterialTextureSlot& slot : materialTextureSlots(material)) {
+    std::vector<MaterialTextureSlot> slots;
+    for (const MaterialTextureSlot& slot : materialTextureSlots(material)) slots.push_back(slot);
+    for (const MaterialTextureSlot& slot : extensionTextureSlots(material)) slots.push_back(slot);
+    for (const MaterialTextureSlot& slot : slots) {
       const int texture = slot.slot->texture;
       if (texture < 0 || static_cast<std::size_t>(texture) >= textures.size()) continue;
       const int image = textures[static_cast<std::size_t>(texture)].image;

@@ -47,7 +47,7 @@ std::vector<std::uint8_t> generateMipChain(std::uint32_t width, std::uint32_t he
 void generateMipChains(Image& image, ColorSpaces colorSpaces);
 
 // The colour spaces each of `imageCount` images is sampled in by the materials' texture slots
-// (materialTextureSlots). An image no material uses gets none: nothing will upload it.
+// (materialTextureSlots, extensionTextureSlots). An image no material uses gets none: nothing will upload it.
 std::vector<ColorSpaces> imageColorSpaces(std::span<const Material> materials, std::span<const Texture> textures,
                                           std::size_t imageCount);
 

@@ -24,7 +24,7 @@ enum class KeyAction {
   Quit,
 };
 
-inline constexpr std::uint32_t kDebugViewCount = 12;   // renderer::debugViewName(0 .. 11)
+inline constexpr std::uint32_t kDebugViewCount = 18;   // renderer::debugViewName(0 .. 17)
 inline constexpr std::uint32_t kTonemapperCount = 5;   // renderer::tonemapperName(0 .. 4)
 
 // `key` and `mods` are GLFW_KEY_* and GLFW_MOD_* values.

@@ -1,8 +1,11 @@
 #include "upload/gpu_scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <map>
+
+#include <glm/gtc/packing.hpp>
 
 #include "core/check.h"
 #include "core/log.h"
@@ -10,21 +13,15 @@
 #include "scene/mip_chain.h"
 #include "scene/texture_cache.h"
 #include "shared/bindings.h"
+#include "upload/material_extensions.h"
 #include "upload/material_samplers.h"
+#include "upload/sheen_lut.h"
 
 namespace salamander::upload {
 
 namespace {
 
 using shared::MaterialData;
-
-// `shaderAnisotropy`: MaterialSampler::shaderAnisotropy of the slot's sampler.
-shared::TextureTransform toShared(const scene::TextureSlot& slot, float shaderAnisotropy) {
-  const glm::mat3 matrix = slot.transform.matrix();
-  // glm is column-major: matrix[column][row].
-  return {.row0 = {matrix[0][0], matrix[1][0], matrix[2][0], static_cast<float>(slot.texCoord)},
-          .row1 = {matrix[0][1], matrix[1][1], matrix[2][1], shaderAnisotropy}};
-}
 
 // `slotAnisotropy(slot)`: the shader anisotropy of that slot's sampler (0 for a slot without texture).
 template <typename SlotAnisotropy>
@@ -47,7 +44,7 @@ MaterialData toShared(const scene::Material& material, const SlotAnisotropy& slo
   const std::uint32_t flags[5] = {shared::kHasBaseColorTexture, shared::kHasMetallicRoughnessTexture,
                                   shared::kHasNormalTexture, shared::kHasOcclusionTexture, shared::kHasEmissiveTexture};
   for (int slot = 0; slot < 5; ++slot) {
-    data.transforms[slot] = toShared(*slots[slot], slotAnisotropy(*slots[slot]));
+    data.transforms[slot] = textureTransformData(*slots[slot], slotAnisotropy(*slots[slot]));
     if (slots[slot]->texture >= 0) data.textureFlags |= flags[slot];
   }
   return data;
@@ -106,6 +103,79 @@ TextureLevels textureLevels(const scene::Image& image, scene::ColorSpace space, 
             if (!chain.empty()) std::memcpy(staging.data() + levelZero.size(), chain.data(), chain.size());
             return success();
           }};
+}
+
+// The defaults an extension slot without texture samples: white (linear or sRGB) or the flat normal.
+struct DefaultTextures {
+  std::uint32_t whiteLinear = 0;
+  std::uint32_t whiteSrgb = 0;
+  std::uint32_t flatNormal = 0;
+};
+
+// The KHR_materials_* half of every material (upload/material_extensions.h): the extension table and one
+// set-3 descriptor set per material table entry. `textureFor(slot, srgb, fallback)` gives a slot's texture
+// (index into scene.textures) and glTF sampler, creating the texture on first use.
+template <typename SlotAnisotropy, typename TextureFor>
+Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader, const std::vector<scene::Material>& materials,
+                        const SlotAnisotropy& slotAnisotropy, DefaultTextures defaults, const TextureFor& textureFor,
+                        GpuScene& scene) {
+  std::vector<shared::MaterialExtensionData> data;
+  for (const scene::Material& material : materials) data.push_back(toExtensionData(material, slotAnisotropy));
+  auto buffer = gpu::Buffer::create(context, {.size = data.size() * sizeof(shared::MaterialExtensionData),
+                                              .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                              .category = gpu::MemoryCategory::Geometry,
+                                              .name = "material extension table"});
+  if (!buffer) return buffer.error();
+  scene.materialExtensions = std::move(buffer).value();
+  SALAMANDER_TRY(uploader.uploadBuffer(scene.materialExtensions, 0, bytesOf(data)));
+  // The sheen tables, only for a scene with a sheen material (the binding gets the white default otherwise).
+  VkImageView sheenView = scene.textures[defaults.whiteLinear].view();
+  if (std::any_of(materials.begin(), materials.end(), [](const scene::Material& m) { return m.extensions.sheen; })) {
+    const std::vector<glm::vec2> table = sheenLookupTable();
+    std::vector<std::uint16_t> halves;
+    for (const glm::vec2& entry : table) {
+      halves.push_back(static_cast<std::uint16_t>(glm::packHalf1x16(entry.x)));
+      halves.push_back(static_cast<std::uint16_t>(glm::packHalf1x16(entry.y)));
+    }
+    auto image = gpu::Image::create(context, {.format = VK_FORMAT_R16G16_SFLOAT,
+                                              .extent = {kSheenLutSize, kSheenLutSize},
+                                              .mipLevels = 1,
+                                              .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                              .category = gpu::MemoryCategory::Textures,
+                                              .name = "sheen tables"});
+    if (!image) return image.error();
+    SALAMANDER_TRY(uploader.uploadImage(*image, bytesOf(halves)));
+    scene.textures.push_back(std::move(image).value());
+    sheenView = scene.textures.back().view();
+  }
+  // Clamped, not repeated: the tables' edges are cos 0 / 1 and roughness 0 / 1.
+  scene.samplers.push_back(gpu::createSampler(context, {.addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                                        .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                                        .maxLod = 0.0f,
+                                                        .name = "sheen table sampler"}));
+  const VkSampler sheenSampler = scene.samplers.back().get();
+  scene.extensionTable = gpu::DescriptorTable(context, extensionSetBindings(),
+                                              static_cast<std::uint32_t>(materials.size()), "material extensions");
+  for (const scene::Material& material : materials) {
+    std::vector<gpu::DescriptorWrite> writes = {
+        gpu::bufferWrite(shared::kExtensionTableBinding, scene.materialExtensions.handle())};
+    const auto slots = scene::extensionTextureSlots(material);
+    for (std::uint32_t index = 0; index < slots.size(); ++index) {
+      const bool srgb = slots[index].colorSpace == scene::ColorSpace::Srgb;
+      const std::uint32_t fallback = index + shared::kSpecularTextureBinding == shared::kClearcoatNormalTextureBinding
+                                         ? defaults.flatNormal
+                                         : (srgb ? defaults.whiteSrgb : defaults.whiteLinear);
+      auto texture = textureFor(*slots[index].slot, srgb, fallback);
+      if (!texture) return texture.error();
+      const std::size_t sampler = texture->second < 0 ? 0 : static_cast<std::size_t>(texture->second) + 1;
+      writes.push_back(gpu::imageWrite(shared::kSpecularTextureBinding + index, scene.textures[texture->first].view(),
+                                       scene.samplers.at(sampler).get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    }
+    writes.push_back(gpu::imageWrite(shared::kSheenLutBinding, sheenView, sheenSampler,
+                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
+    scene.extensionSets.push_back(scene.extensionTable.allocate(writes, "material extensions " + material.name));
+  }
+  return success();
 }
 
 }  // namespace
@@ -257,6 +327,8 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     }
     gpuScene.materialSets.push_back(gpuScene.materialTable.allocate(writes, "material " + material.name));
   }
+  SALAMANDER_TRY(uploadExtensions(context, uploader, materials, slotAnisotropy, {*whiteLinear, *whiteSrgb, *normalDefault},
+                                  textureFor, gpuScene));
   uploader.flush();
 
   // --- draws
@@ -287,6 +359,7 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
           .doubleSided = material.doubleSided,
           .mirrored = instance.mirrored,
           .alphaMode = material.alphaMode,
+          .shadingExtensions = material.extensions.any(),
       };
       std::vector<GpuDraw>& list = material.alphaMode == scene::AlphaMode::Blend ? gpuScene.blendDraws : gpuScene.opaqueDraws;
       draw.drawIndex = static_cast<std::uint32_t>(list.size());

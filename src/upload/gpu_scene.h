@@ -35,6 +35,9 @@ struct GpuDraw {
   bool doubleSided = false;
   bool mirrored = false;
   scene::AlphaMode alphaMode = scene::AlphaMode::Opaque;
+  // The material uses a KHR_materials_* shading extension (scene::MaterialExtensions::any): after the deferred
+  // lighting, the forward materials pass redraws it with the layered material (passes/forward_materials).
+  bool shadingExtensions = false;
   std::uint32_t drawIndex = 0;  // position in its list (opaqueDraws or blendDraws): the visibility buffer's draw id
 };
 
@@ -76,6 +79,9 @@ class GpuScene {
   std::vector<gpu::UniqueSampler> samplers;  // [0] is the default sampler
   gpu::DescriptorTable materialTable;          // set layout "material textures"
   std::vector<VkDescriptorSet> materialSets;   // one per material table entry
+  gpu::Buffer materialExtensions;              // MaterialExtensionData[], one per material table entry
+  gpu::DescriptorTable extensionTable;         // set 3, "material extensions" (upload/material_extensions.h)
+  std::vector<VkDescriptorSet> extensionSets;  // one per material table entry
   std::vector<GpuDraw> opaqueDraws;  // OPAQUE and MASK
   std::vector<GpuDraw> blendDraws;   // BLEND, sorted per frame by the forward pass
   std::vector<scene::Light> lights;

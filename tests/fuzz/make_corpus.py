@@ -373,6 +373,24 @@ cubic["animations"][0]["channels"] += [{"sampler": 3, "target": {"node": 1, "pat
 cubic["buffers"][0]["byteLength"] = len(cubic_binary)
 write("gltf", "animated_cubicspline_morph.glb", glb(cubic, cubic_binary))
 
+# KHR_materials_*: every shading extension's factors and textures on one material, one of them out of range.
+layered = json.loads(json.dumps(textured))
+layered["extensionsUsed"] = ["KHR_materials_ior", "KHR_materials_specular", "KHR_materials_clearcoat",
+                             "KHR_materials_sheen", "KHR_materials_unlit", "KHR_texture_transform"]
+layered["materials"].append({"extensions": {"KHR_materials_unlit": {}}})
+layered["materials"][0]["extensions"] = {
+    "KHR_materials_ior": {"ior": 0.5},
+    "KHR_materials_specular": {"specularFactor": 0.5, "specularColorFactor": [1, 0.5, 2],
+                               "specularTexture": {"index": 0}, "specularColorTexture": {"index": 0, "texCoord": 1}},
+    "KHR_materials_clearcoat": {"clearcoatFactor": 1.5, "clearcoatRoughnessFactor": 0.25,
+                                "clearcoatTexture": {"index": 0},
+                                "clearcoatNormalTexture": {"index": 0, "scale": 0.5, "extensions": {
+                                    "KHR_texture_transform": {"offset": [0.5, 0], "rotation": 1.5}}}},
+    "KHR_materials_sheen": {"sheenColorFactor": [1, 0.5, 0], "sheenRoughnessFactor": 0.5,
+                            "sheenRoughnessTexture": {"index": 0}},
+}
+write("gltf", "material_extensions.gltf", json.dumps(layered, indent=1))
+
 
 # --- Radiance .hdr: flat (width < 8) and new-style run-length scanlines.
 def rle_scanline(pixels):

@@ -23,6 +23,7 @@
 #include "fidelity/fidelity_render.h"
 #include "fidelity/fidelity_report.h"
 #include "fidelity/image_metrics.h"
+#include "fidelity/material_references.h"
 #include "fidelity/reference_set.h"
 #include "scene/hdr_image.h"
 #include "support/test_paths.h"
@@ -464,6 +465,51 @@ TEST_P(AnimationFidelityTest, MatchesTheSampleViewerAtThisTime) {
 INSTANTIATE_TEST_SUITE_P(Fidelity, AnimationFidelityTest, ::testing::ValuesIn(fidelity::animationReferences()),
                          [](const ::testing::TestParamInfo<fidelity::AnimationReference>& parameter) {
                            return parameter.param.stem;
+                         });
+
+// The KHR_materials_* models (issue 15) against the project's Sample Viewer references
+// (tests/fidelity/material_references.h): the same conditions and bar, tone mapping none and Khronos PBR
+// Neutral, over the model's pixels (the references have no background).
+class MaterialFidelityTest : public ::testing::TestWithParam<fidelity::MaterialReference> {};
+
+TEST_P(MaterialFidelityTest, MatchesTheSampleViewer) {
+  FIDELITY_REQUIRE_SUITE(suite);
+  const fidelity::MaterialReference& reference = GetParam();
+  const std::filesystem::path folder = std::filesystem::path(SALAMANDER_SOURCE_DIR) / "tests" / "reference" / "materials";
+  const fidelity::ImageMetrics* metricsOf[2] = {};
+  fidelity::ImageMetrics metrics[2];
+  const ReferenceKind kinds[2] = {ReferenceKind::None, ReferenceKind::PbrNeutral};
+  const std::uint32_t tonemappers[2] = {shared::kTonemapNone, shared::kTonemapKhronosPbrNeutral};
+  std::vector<bool> mask;
+  for (int kind = 0; kind < 2; ++kind) {
+    auto view = fidelity::readMaterialReference(folder, sharedDirectory(), reference, kinds[kind]);
+    ASSERT_TRUE(view.ok()) << view.error().message;
+    SKIP_WITHOUT_ASSET(view->model);
+    auto image = output::readPng(view->image);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    if (kind == 0) mask = fidelity::modelMask(*image);  // tone mapping none, background off: the model's pixels
+    auto renderer = fidelity::ModelRenderer::create(*suite.context, view->model, *suite.environment,
+                                                    {image->width, image->height});
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    const output::ReadbackImage ours = (*renderer)->render(view->camera, fidelity::referenceSettings(*view, tonemappers[kind]));
+    metrics[kind] = fidelity::compareLinear(fidelity::decodeGamma(ours), fidelity::decodeGamma(*image), mask);
+    metricsOf[kind] = &metrics[kind];
+    writeImage(outputDirectory() / "fidelity" / "materials" / (reference.model + fidelity::projectReferenceSuffix(kinds[kind]) + ".png"),
+               strip(*image, ours, mask));
+    ASSERT_GT(metrics[kind].pixels, 0u) << "the reference mask is empty";
+    EXPECT_GE(metrics[kind].psnr, fidelity::kPassPsnr)
+        << reference.model << fidelity::projectReferenceSuffix(kinds[kind]) << ": MAE " << metrics[kind].meanAbsoluteError
+        << ", worst 1% " << metrics[kind].worstPercentError << "; reproduce with: salamander " << view->model.string()
+        << " --headless --size " << image->width << "x" << image->height
+        << " --env venice_sunset_1k.hdr --sample-viewer --camera \"" << fidelity::cameraArgument(view->camera) << "\"";
+  }
+  std::printf("[fidelity] %s: PSNR %.2f dB (tone mapping none), %.2f dB (Khronos PBR Neutral) over %zu model pixels\n",
+              reference.model.c_str(), metricsOf[0]->psnr, metricsOf[1]->psnr, metricsOf[0]->pixels);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, MaterialFidelityTest, ::testing::ValuesIn(fidelity::materialReferences()),
+                         [](const ::testing::TestParamInfo<fidelity::MaterialReference>& parameter) {
+                           return parameter.param.model;
                          });
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, FidelityTest, ::testing::ValuesIn(fidelity::referenceModelNames()),

@@ -135,5 +135,57 @@ TEST_F(FurnaceTest, AlbedoOneSpheresReflectExactlyTheUniformEnvironment) {
   EXPECT_GT(single.mean[kColumns], 0.99) << "a mirror metal should lose nothing";
 }
 
+// The KHR_materials_* layers in the same furnace (passes/forward_materials): a clear coat (its Fresnel mixes
+// the coat's reflection of the uniform environment over the base, both 1), a weighted and coloured specular
+// (the dielectric's Fresnel mixes its specular over its diffuse, both 1), and both together, at the sphere's
+// roughness and at the opposite coat roughness: every sphere must still read 1 within the bounds above.
+struct LayerCase {
+  const char* name;
+  bool clearcoat;
+  bool specular;
+};
+
+TEST_F(FurnaceTest, MaterialLayersKeepTheBalance) {
+  const scene::CpuScene base = scene::makeFurnaceScene(kColumns);
+  for (const LayerCase layer : {LayerCase{"clearcoat", true, false}, LayerCase{"specular", false, true},
+                                LayerCase{"clearcoat+specular", true, true}}) {
+    scene::CpuScene scene = base;
+    for (std::size_t index = 0; index < scene.materials.size(); ++index) {
+      scene::MaterialExtensions& extensions = scene.materials[index].extensions;
+      if (layer.clearcoat) {
+        extensions.clearcoat = true;
+        extensions.clearcoatFactor = 1.0f;
+        extensions.clearcoatRoughnessFactor = 1.0f - scene.materials[index].roughnessFactor;
+      }
+      if (layer.specular) {
+        extensions.specular = true;
+        extensions.ior = 1.8f;
+        extensions.specularFactor = 0.6f;
+        extensions.specularColorFactor = glm::vec3(0.5f, 1.0f, 2.0f);
+      }
+    }
+    TestRender render = prepareRender(context(), scene, scene::makeUniformEnvironment(glm::vec3(1.0f)), kExtent);
+    ASSERT_TRUE(render.session);
+    const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+    renderer::RenderSettings settings = linearSettings();
+    settings.sun.enabled = false;
+    settings.imageBasedLighting = true;
+    settings.exposureEv = kExposureEv;
+    settings.multiScatter = true;
+    const output::ReadbackImage image = render.session->render(1, camera, settings);
+    saveForInspection(image, std::string("furnace_layers_") + layer.name);
+    const SphereErrors errors = measure(image, camera);
+    report(layer.name, errors);
+    for (int sphere = 0; sphere < 2 * kColumns; ++sphere) {
+      const double roughness = static_cast<double>(sphere % kColumns) / (kColumns - 1);
+      EXPECT_GT(errors.pixels[sphere], 50) << layer.name << ": sphere " << sphere << " is not in view";
+      EXPECT_LT(errors.worst[sphere], 0.003) << layer.name << ": metallic " << sphere / kColumns << " roughness "
+                                             << roughness;
+      EXPECT_NEAR(errors.mean[sphere], 1.0, 0.001) << layer.name << ": metallic " << sphere / kColumns
+                                                   << " roughness " << roughness;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace salamander::test

@@ -4,11 +4,13 @@
 // average per channel. The scenes cover what the resolve rebuilds by hand: base colour / normal /
 // occlusion / emissive textures and tangent frames (DamagedHelmet), alpha-masked cut-offs
 // (AlphaBlendModeTest), mirrored instances (NormalTangentMirrorTest), and many materials with triangles
-// crossing the near plane (a Sponza interior: the floor runs under the camera).
+// crossing the near plane (a Sponza interior: the floor runs under the camera), and the KHR_materials_*
+// models, which the forward materials pass redraws over either path.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "passes/visibility/visibility_pass.h"
 #include "renderer/camera.h"
@@ -48,7 +50,7 @@ class GBufferPathsTest : public GpuTest {
   }
 
   void checkScene(const scene::CpuScene& scene, const renderer::CameraState& camera, const std::string& name,
-                  float exposureEv = 0.0f) {
+                  float exposureEv = 0.0f, bool extensionViews = false) {
     render_ = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);
     ASSERT_TRUE(render_.session);
     renderer::Renderer& renderer = render_.session->renderer();
@@ -59,7 +61,12 @@ class GBufferPathsTest : public GpuTest {
     const std::uint32_t views[] = {shared::kViewFinal,     shared::kViewAlbedo,   shared::kViewNormal,
                                    shared::kViewRoughness, shared::kViewMetallic, shared::kViewAmbientOcclusion,
                                    shared::kViewEmissive};
-    for (std::uint32_t view : views) {
+    std::vector<std::uint32_t> allViews(std::begin(views), std::end(views));
+    if (extensionViews) {
+      allViews.insert(allViews.end(), {shared::kViewClearcoat, shared::kViewClearcoatRoughness,
+                                       shared::kViewClearcoatNormal, shared::kViewSpecular});
+    }
+    for (std::uint32_t view : allViews) {
       SCOPED_TRACE(name + ", view " + std::to_string(view));
       renderer::RenderSettings settings;
       settings.exposureEv = exposureEv;
@@ -88,9 +95,9 @@ class GBufferPathsTest : public GpuTest {
   }
 
   void checkAsset(const std::string& relative, const std::string& name,
-                  std::optional<renderer::CameraState> camera = std::nullopt) {
+                  std::optional<renderer::CameraState> camera = std::nullopt, bool extensionViews = false) {
     withAssetScene(relative, camera, [&](const scene::CpuScene& scene, const renderer::CameraState& view) {
-      checkScene(scene, view, name);
+      checkScene(scene, view, name, 0.0f, extensionViews);
     });
   }
 
@@ -114,6 +121,18 @@ TEST_F(GBufferPathsTest, SponzaInterior) {
   camera.znear = 0.05f;
   camera.zfar = 60.0f;
   checkAsset("Sponza/glTF-Draco-decoded/Sponza.gltf", "sponza_interior", camera);
+}
+
+// KHR_materials_* (passes/forward_materials redraws these materials over either G-buffer path's lighting,
+// depth EQUAL against the prepass or the visibility pass): the final image and the extension views.
+TEST_F(GBufferPathsTest, ClearCoatTest) {
+  checkAsset("materials/ClearCoatTest/glTF-Binary/ClearCoatTest.glb", "clearcoat_test", std::nullopt, true);
+}
+TEST_F(GBufferPathsTest, SpecularTest) {
+  checkAsset("materials/SpecularTest/glTF-Binary/SpecularTest.glb", "specular_test", std::nullopt, true);
+}
+TEST_F(GBufferPathsTest, UnlitTest) {
+  checkAsset("materials/UnlitTest/glTF-Binary/UnlitTest.glb", "unlit_test", std::nullopt, true);
 }
 
 // The id layout: the draw index takes just enough bits that no id can equal kVisibilityNone; scenes whose

@@ -80,6 +80,54 @@ TEST_F(LightingPathsTest, FragmentAndComputeProduceTheSameImage) {
               difference[1] / pixels, difference[2] / pixels, largest);
 }
 
+// Materials with KHR_materials_* layers (clear coat on every other material, specular on the rest) are
+// redrawn by the forward materials pass after either lighting path, with the sun, shadows and the same
+// 64 extra lights: the two paths still give the same image.
+TEST_F(LightingPathsTest, MaterialExtensionsGiveTheSameImageOnBothPaths) {
+  scene::CpuScene scene = scene::makeDefaultScene();
+  for (std::size_t index = 0; index < scene.materials.size(); ++index) {
+    scene::MaterialExtensions& extensions = scene.materials[index].extensions;
+    if (index % 2 == 0) {
+      extensions.clearcoat = true;
+      extensions.clearcoatFactor = 1.0f;
+      extensions.clearcoatRoughnessFactor = 0.1f;
+    } else {
+      extensions.specular = true;
+      extensions.specularFactor = 0.5f;
+      extensions.specularColorFactor = glm::vec3(1.0f, 0.5f, 0.25f);
+    }
+  }
+  TestRender render = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);
+  ASSERT_TRUE(render.session);
+  render.session->renderer().setExtraLights(kExtraLights, 1);
+  const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+  auto renderPath = [&](renderer::LightingPath path) {
+    renderer::RenderSettings settings;
+    settings.exposureEv = -2.0f;
+    settings.lighting = path;
+    return render.session->render(2, camera, settings);
+  };
+  const output::ReadbackImage fragment = renderPath(renderer::LightingPath::Fragment);
+  const output::ReadbackImage compute = renderPath(renderer::LightingPath::Compute);
+  const output::ReadbackImage plain = renderWith(renderer::LightingPath::Fragment);
+  saveForInspection(fragment, "lighting_paths_extensions_fragment");
+  saveForInspection(compute, "lighting_paths_extensions_compute");
+  double difference[3] = {0.0, 0.0, 0.0};
+  double fromPlain = 0.0;
+  for (std::size_t index = 0; index < fragment.rgba8.size(); ++index) {
+    if (index % 4 == 3) continue;
+    difference[index % 4] += std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index]));
+    fromPlain += std::abs(int(fragment.rgba8[index]) - int(plain.rgba8[index]));
+  }
+  const double pixels = double(kExtent.width) * kExtent.height;
+  for (int channel = 0; channel < 3; ++channel) {
+    EXPECT_LT(difference[channel] / pixels, 1.0) << "channel " << channel << ": mean |fragment - compute| in 1/255";
+  }
+  EXPECT_GT(fromPlain / (pixels * 3.0), 1.0) << "the layers should change the image";
+  std::printf("extensions: mean |fragment - compute| (1/255): %.4f %.4f %.4f; from the plain scene %.2f\n",
+              difference[0] / pixels, difference[1] / pixels, difference[2] / pixels, fromPlain / (pixels * 3.0));
+}
+
 // The background: the fragment path's skybox pass and the compute path's own background writes
 // (lib/background.glsl) show the same sky, with the plain view ray and with the Sample Viewer's projection.
 TEST_F(LightingPathsTest, BothPathsShowTheSameBackground) {

@@ -364,10 +364,11 @@ TEST(WindowKeyBindingsTest, NumberKeysTabAndTCycleViewsAndToneMappers) {
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   EXPECT_EQ(settings.debugView, shared::kViewLightCount);
+  settings.debugView = shared::kViewSheenRoughness;  // the last view
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   EXPECT_EQ(settings.debugView, shared::kViewFinal) << "Tab wraps around";
   ui::applyKey(GLFW_KEY_TAB, GLFW_MOD_SHIFT, settings);
-  EXPECT_EQ(settings.debugView, shared::kViewLightCount) << "Shift+Tab goes back";
+  EXPECT_EQ(settings.debugView, shared::kViewSheenRoughness) << "Shift+Tab goes back";
   settings.tonemapper = shared::kTonemapReinhard;
   ui::applyKey(GLFW_KEY_T, 0, settings);
   EXPECT_EQ(settings.tonemapper, shared::kTonemapNone);

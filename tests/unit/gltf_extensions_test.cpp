@@ -66,24 +66,24 @@ std::string expectError(const fs::path& path) {
 TEST(GltfExtensions, UnimplementedUsedExtensionsAreOneWarning) {
   const fs::path directory = test::scratchDirectory("salamander_extensions");
   Triangle file;
-  file.document["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_lights_punctual", "KHR_xmp",
-                                     "KHR_materials_clearcoat"};
+  file.document["extensionsUsed"] = {"KHR_materials_anisotropy", "KHR_lights_punctual", "KHR_xmp",
+                                     "KHR_materials_anisotropy"};
   const CpuScene scene = expectLoads(file.write(directory));
   EXPECT_EQ(scene.triangleCount(), 1u);
   ASSERT_EQ(scene.warnings.size(), 1u);
   SALAMANDER_EXPECT_CONTAINS(scene.warnings[0], "tri.gltf");
-  SALAMANDER_EXPECT_CONTAINS(scene.warnings[0], "ignored: KHR_materials_clearcoat, KHR_xmp (");
+  SALAMANDER_EXPECT_CONTAINS(scene.warnings[0], "ignored: KHR_materials_anisotropy, KHR_xmp (");
   EXPECT_EQ(scene.warnings[0].find("KHR_lights_punctual"), std::string::npos) << scene.warnings[0];
 }
 
 TEST(GltfExtensions, UnimplementedRequiredExtensionsAreAnError) {
   const fs::path directory = test::scratchDirectory("salamander_extensions");
   Triangle file;
-  file.document["extensionsUsed"] = {"KHR_materials_sheen", "KHR_texture_transform", "KHR_materials_volume"};
-  file.document["extensionsRequired"] = {"KHR_materials_sheen", "KHR_texture_transform", "KHR_materials_volume"};
+  file.document["extensionsUsed"] = {"KHR_materials_iridescence", "KHR_texture_transform", "KHR_materials_volume"};
+  file.document["extensionsRequired"] = {"KHR_materials_iridescence", "KHR_texture_transform", "KHR_materials_volume"};
   const std::string message = expectError(file.write(directory));
   SALAMANDER_EXPECT_CONTAINS(message, "tri.gltf");
-  SALAMANDER_EXPECT_CONTAINS(message, "requires the extensions KHR_materials_sheen, KHR_materials_volume");
+  SALAMANDER_EXPECT_CONTAINS(message, "requires the extensions KHR_materials_iridescence, KHR_materials_volume");
   SALAMANDER_EXPECT_CONTAINS(message, "does not implement");
 }
 
@@ -99,7 +99,7 @@ TEST(GltfExtensions, EveryImplementedExtensionLoadsSilently) {
   const CpuScene scene = expectLoads(file.write(directory));
   EXPECT_TRUE(scene.warnings.empty()) << scene.warnings.front();
   EXPECT_NE(findGltfExtension("EXT_meshopt_compression"), nullptr);
-  EXPECT_EQ(findGltfExtension("KHR_materials_clearcoat"), nullptr);
+  EXPECT_EQ(findGltfExtension("KHR_materials_anisotropy"), nullptr);
 }
 
 // --- KHR_texture_basisu

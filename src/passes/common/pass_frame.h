@@ -16,6 +16,7 @@ struct SharedLayouts {
   VkDescriptorSetLayout frame = VK_NULL_HANDLE;        // set 0: uniforms, lights, materials
   VkDescriptorSetLayout material = VK_NULL_HANDLE;     // set 1 of geometry passes
   VkDescriptorSetLayout environment = VK_NULL_HANDLE;  // set 2: shadow map + IBL
+  VkDescriptorSetLayout extensions = VK_NULL_HANDLE;   // set 3 of the layered material: KHR_materials_*
 };
 
 struct PassFrame {
@@ -26,6 +27,7 @@ struct PassFrame {
   const shared::FrameUniforms* uniforms = nullptr;
   std::vector<const upload::GpuDraw*> opaqueDraws;  // OPAQUE + MASK, frustum-culled, front to back
   std::vector<const upload::GpuDraw*> blendDraws;   // BLEND, back to front
+  std::vector<const upload::GpuDraw*> extensionDraws;  // the opaqueDraws with GpuDraw::shadingExtensions
   std::vector<std::vector<const upload::GpuDraw*>> cascadeDraws;  // shadow casters per cascade
   std::uint32_t cascadesToRender = 0;  // bit i: cascade i is rendered this frame, the others keep their layer
 };

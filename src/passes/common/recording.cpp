@@ -2,6 +2,7 @@
 #include "gpu/device_commands.h"
 
 #include "shared/bindings.h"
+#include "shared/material_extension_types.h"
 
 namespace salamander::passes {
 
@@ -63,11 +64,16 @@ void drawScene(VkCommandBuffer commandBuffer, VkPipelineLayout layout, const upl
     if (wantedCull != cullMode) gpu::deviceCommands().setCullMode(commandBuffer, cullMode = wantedCull);
     const VkFrontFace wantedFront = draw->mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
     if (wantedFront != frontFace) gpu::deviceCommands().setFrontFace(commandBuffer, frontFace = wantedFront);
-    if (materials == MaterialBinding::Textures && draw->material != boundMaterial) {
+    if (materials != MaterialBinding::None && draw->material != boundMaterial) {
       boundMaterial = draw->material;
       VkDescriptorSet set = scene.materialSets[draw->material];
       vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, shared::kMaterialSet, 1, &set, 0,
                               nullptr);
+      if (materials == MaterialBinding::TexturesAndExtensions) {
+        VkDescriptorSet extensions = scene.extensionSets[draw->material];
+        vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, shared::kExtensionSet, 1,
+                                &extensions, 0, nullptr);
+      }
     }
     const shared::DrawPushConstants push{
         .model = draw->world,

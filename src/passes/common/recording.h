@@ -28,7 +28,9 @@ void beginRendering(VkCommandBuffer commandBuffer, VkExtent2D extent, const std:
                     std::optional<DepthAttachment> depth, std::uint32_t layerCount = 1);
 void endRendering(VkCommandBuffer commandBuffer);
 
-enum class MaterialBinding : std::uint8_t { None, Textures };
+// Textures: set 1, the material's textures. TexturesAndExtensions: also set 3, its KHR_materials_* set
+// (GpuScene::extensionSets).
+enum class MaterialBinding : std::uint8_t { None, Textures, TexturesAndExtensions };
 
 // Binds the index buffer and records, per draw: cull mode (none when double-sided), front face (flipped
 // when mirrored), the material set (if bound), push constants, vkCmdDrawIndexed.

@@ -1,0 +1,67 @@
+// The KHR_materials_* parameters of the materials that use a shading extension, as the forward materials
+// pass (src/passes/forward_materials) and the forward blend pass read them: one MaterialExtensionData per
+// material table entry (same index as MaterialData), in set 3 with that material's seven extension
+// textures (lavapipe has no descriptor indexing). Materials without any extension have flags 0 and are
+// never drawn by the forward materials pass.
+#ifndef SALAMANDER_MATERIAL_EXTENSION_TYPES_H
+#define SALAMANDER_MATERIAL_EXTENSION_TYPES_H
+
+#include "shared/scene_types.h"
+#include "shared/shared_types.h"
+
+SHARED_BEGIN
+
+// Set 3 of the passes that evaluate the layered material.
+SHARED_CONST(uint, kExtensionSet, 3u);
+SHARED_CONST(uint, kExtensionTableBinding, 0u);  // MaterialExtensionData[]
+// Bindings 1..7: the textures, in scene::extensionTextureSlots' order (transform slot = binding - 1).
+SHARED_CONST(uint, kSpecularTextureBinding, 1u);           // A: specular factor
+SHARED_CONST(uint, kSpecularColorTextureBinding, 2u);      // sRGB RGB: specular colour
+SHARED_CONST(uint, kClearcoatTextureBinding, 3u);          // R: clearcoat factor
+SHARED_CONST(uint, kClearcoatRoughnessTextureBinding, 4u); // G: clearcoat roughness
+SHARED_CONST(uint, kClearcoatNormalTextureBinding, 5u);    // tangent-space normal of the coat
+SHARED_CONST(uint, kSheenColorTextureBinding, 6u);         // sRGB RGB: sheen colour
+SHARED_CONST(uint, kSheenRoughnessTextureBinding, 7u);     // A: sheen roughness
+SHARED_CONST(uint, kExtensionTextureCount, 7u);
+// The sheen tables (upload/sheen_lut.h), the same image in every material's set: r the sheen lobe's
+// directional albedo E, g the Sample Viewer's Charlie split-sum term; x cos, y sheen roughness.
+SHARED_CONST(uint, kSheenLutBinding, 8u);
+
+// Bits of MaterialExtensionData::flags: which extensions the material uses.
+SHARED_CONST(uint, kExtensionUnlit, 1u);
+SHARED_CONST(uint, kExtensionSpecular, 2u);  // KHR_materials_ior and/or KHR_materials_specular
+SHARED_CONST(uint, kExtensionClearcoat, 4u);
+SHARED_CONST(uint, kExtensionSheen, 8u);
+
+// Bits of MaterialExtensionData::textureFlags: bit (binding - 1) set = that texture is real, not the default.
+SHARED_CONST(uint, kHasSpecularTexture, 1u);
+SHARED_CONST(uint, kHasSpecularColorTexture, 2u);
+SHARED_CONST(uint, kHasClearcoatTexture, 4u);
+SHARED_CONST(uint, kHasClearcoatRoughnessTexture, 8u);
+SHARED_CONST(uint, kHasClearcoatNormalTexture, 16u);
+SHARED_CONST(uint, kHasSheenColorTexture, 32u);
+SHARED_CONST(uint, kHasSheenRoughnessTexture, 64u);
+
+struct MaterialExtensionData {
+  vec3 specularColorFactor;  // KHR_materials_specular (1,1,1 without)
+  float specularFactor;      // 1 without
+  vec3 sheenColorFactor;
+  float sheenRoughnessFactor;
+  float ior;                 // 1.5 without KHR_materials_ior
+  float clearcoatFactor;
+  float clearcoatRoughnessFactor;
+  float clearcoatNormalScale;
+  uint flags;                // kExtension*
+  uint textureFlags;         // kHas*Texture above
+  uint padding0;
+  uint padding1;
+  TextureTransform transforms[7];  // per texture, binding - 1
+};
+SHARED_CHECK(MaterialExtensionData, 64 + 7 * 32);
+SHARED_OFFSET(MaterialExtensionData, ior, 32);
+SHARED_OFFSET(MaterialExtensionData, flags, 48);
+SHARED_OFFSET(MaterialExtensionData, transforms, 64);
+
+SHARED_END
+
+#endif

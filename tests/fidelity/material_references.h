@@ -1,0 +1,56 @@
+// The project's own Sample Viewer references of the KHR_materials_* models (issue 15), in
+// tests/reference/materials: per model NAME, NAME_venice_none_nobg.png and NAME_venice_khr_pbr_neutral_nobg.png
+// (tone mapping none and Khronos PBR Neutral, gamma 2.2, background off: black where no model is, so the
+// first is also the mask of the model's pixels), each with a trimmed copy of the .json render.sh wrote beside
+// it (camera, clip planes, rendering parameters, the model relative to the folder that holds ../shared).
+// Made with
+//   ../shared/tools/khronos-reference/render.sh --batch JOBS --hdr ../shared/assets/hdri/venice_sunset_1k.hdr
+//       --size 256x256
+// where each job is {model, out, tonemap: "none" | "khr_pbr_neutral", background: 0}. Header-only (see
+// reference_set.h).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fidelity/reference_set.h"
+
+namespace salamander::fidelity {
+
+struct MaterialReference {
+  std::string model;  // the model's name: the stem of its references
+  std::string asset;  // relative to ../shared/assets
+};
+
+// The models whose extensions Salamander implements (README.md, "Material extensions").
+inline const std::vector<MaterialReference>& materialReferences() {
+  static const std::vector<MaterialReference> references = {
+      {"UnlitTest", "materials/UnlitTest/glTF-Binary/UnlitTest.glb"},
+      {"SpecularTest", "materials/SpecularTest/glTF-Binary/SpecularTest.glb"},
+      {"ClearCoatTest", "materials/ClearCoatTest/glTF-Binary/ClearCoatTest.glb"},
+      {"ClearCoatCarPaint", "materials/ClearCoatCarPaint/glTF-Binary/ClearCoatCarPaint.glb"},
+      {"TextureTransformMultiTest", "materials/TextureTransformMultiTest/glTF-Binary/TextureTransformMultiTest.glb"},
+  };
+  return references;
+}
+
+// One reference of `reference` (`kind` None or PbrNeutral): `folder` is tests/reference/materials,
+// `sharedDirectory` ../shared. Checks that the .json was made from this model.
+inline Result<ReferenceView> readMaterialReference(const std::filesystem::path& folder,
+                                                   const std::filesystem::path& sharedDirectory,
+                                                   const MaterialReference& reference, ReferenceKind kind) {
+  const std::string stem = reference.model + projectReferenceSuffix(kind);
+  auto view = readReferenceJson(folder, stem, [&](const std::filesystem::path& relative) {
+    return relative == std::filesystem::path("shared/assets") / reference.asset
+               ? sharedDirectory / "assets" / reference.asset
+               : std::filesystem::path{};
+  });
+  if (!view) return view.error();
+  if (view->model.empty()) {
+    return makeError("material fidelity: {}.json was not rendered from {}", (folder / stem).string(), reference.asset);
+  }
+  return view;
+}
+
+}  // namespace salamander::fidelity

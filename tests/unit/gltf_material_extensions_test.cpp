@@ -1,0 +1,182 @@
+// The KHR_materials_* shading extensions the loader reads (scene/gltf_materials.cpp): each one's factors
+// and textures land in scene::MaterialExtensions; values outside their ranges are clamped with a warning
+// naming the file and the material; a texture index beyond the file's textures fails the load with a message
+// naming the file, the material and the slot.
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "scene/gltf_extensions.h"
+#include "scene/gltf_loader.h"
+#include "support/gltf_files.h"
+
+namespace salamander::scene {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using test::Bytes;
+
+GltfLoadOptions uncached() {
+  GltfLoadOptions options;
+  options.useTextureCache = false;
+  options.useGeometryCache = false;
+  return options;
+}
+
+// One triangle with material 0 and one texture (without image: no pixels needed); `extensions` goes into
+// the material.
+fs::path writeTriangle(const fs::path& directory, const Json& extensions, const std::string& name = "mat.gltf") {
+  Json document = Json::parse(R"({
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "material": 0}]}],
+    "materials": [{"name": "coated"}],
+    "textures": [{}],
+    "buffers": [{"uri": "mat.bin", "byteLength": 36}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}]
+  })");
+  document["materials"][0]["extensions"] = extensions;
+  for (const auto& [key, value] : extensions.items()) document["extensionsUsed"].push_back(key);
+  Bytes bin;
+  for (const float value : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f}) test::append(bin, value);
+  test::writeFile(directory / "mat.bin", bin);
+  test::writeFile(directory / name, document.dump(1));
+  return directory / name;
+}
+
+std::string allWarnings(const CpuScene& scene) {
+  std::string text;
+  for (const std::string& warning : scene.warnings) text += warning + "\n";
+  return text;
+}
+
+TEST(GltfMaterialExtensions, AreImplemented) {
+  for (const char* name : {"KHR_materials_unlit", "KHR_materials_ior", "KHR_materials_specular",
+                           "KHR_materials_clearcoat", "KHR_materials_sheen"}) {
+    EXPECT_NE(findGltfExtension(name), nullptr) << name;
+  }
+}
+
+TEST(GltfMaterialExtensions, FactorsAndTexturesAreRead) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({
+    "KHR_materials_ior": {"ior": 1.33},
+    "KHR_materials_specular": {"specularFactor": 0.5, "specularColorFactor": [1.0, 0.5, 0.25],
+                               "specularTexture": {"index": 0},
+                               "specularColorTexture": {"index": 0, "texCoord": 1}},
+    "KHR_materials_clearcoat": {"clearcoatFactor": 0.75, "clearcoatRoughnessFactor": 0.25,
+                                "clearcoatNormalTexture": {"index": 0, "scale": 0.5,
+                                  "extensions": {"KHR_texture_transform": {"scale": [2.0, 3.0]}}}},
+    "KHR_materials_sheen": {"sheenColorFactor": [0.5, 0.25, 1.5], "sheenRoughnessFactor": 0.5,
+                            "sheenRoughnessTexture": {"index": 0}}
+  })");
+  auto scene = loadGltf(writeTriangle(directory, extensions), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->materials.size(), 1u);
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_TRUE(e.specular);
+  EXPECT_TRUE(e.clearcoat);
+  EXPECT_FALSE(e.unlit);
+  EXPECT_FLOAT_EQ(e.ior, 1.33f);
+  EXPECT_FLOAT_EQ(e.specularFactor, 0.5f);
+  EXPECT_FLOAT_EQ(e.specularColorFactor.g, 0.5f);
+  EXPECT_EQ(e.specularTexture.texture, 0);
+  EXPECT_EQ(e.specularColorTexture.texCoord, 1);
+  EXPECT_FLOAT_EQ(e.clearcoatFactor, 0.75f);
+  EXPECT_FLOAT_EQ(e.clearcoatRoughnessFactor, 0.25f);
+  EXPECT_EQ(e.clearcoatNormalTexture.texture, 0);
+  EXPECT_FLOAT_EQ(e.clearcoatNormalScale, 0.5f);
+  EXPECT_FLOAT_EQ(e.clearcoatNormalTexture.transform.scale.y, 3.0f);
+  EXPECT_EQ(e.clearcoatTexture.texture, -1);
+  EXPECT_TRUE(e.sheen);
+  EXPECT_FLOAT_EQ(e.sheenColorFactor.g, 0.25f);
+  EXPECT_FLOAT_EQ(e.sheenColorFactor.b, 1.0f) << "sheen colour clamped to 1";
+  EXPECT_FLOAT_EQ(e.sheenRoughnessFactor, 0.5f);
+  EXPECT_EQ(e.sheenRoughnessTexture.texture, 0);
+  EXPECT_TRUE(e.any());
+}
+
+TEST(GltfMaterialExtensions, UnlitAloneIsUnlit) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  auto scene = loadGltf(writeTriangle(directory, Json::parse(R"({"KHR_materials_unlit": {}})")), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_TRUE(scene->materials[0].extensions.unlit);
+  EXPECT_FALSE(scene->materials[0].extensions.clearcoat);
+}
+
+TEST(GltfMaterialExtensions, NoExtensionMeansNoLayer) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  auto scene = loadGltf(writeTriangle(directory, Json::object()), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FALSE(scene->materials[0].extensions.any());
+}
+
+TEST(GltfMaterialExtensions, OutOfRangeValuesAreClampedWithAWarningNamingFileAndMaterial) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({
+    "KHR_materials_ior": {"ior": 0.5},
+    "KHR_materials_specular": {"specularFactor": -1.0, "specularColorFactor": [-0.5, 2.0, 1.0]},
+    "KHR_materials_clearcoat": {"clearcoatFactor": 1.5, "clearcoatRoughnessFactor": -0.25}
+  })");
+  auto scene = loadGltf(writeTriangle(directory, extensions, "clamped.gltf"), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_FLOAT_EQ(e.ior, 1.0f);
+  EXPECT_FLOAT_EQ(e.specularFactor, 0.0f);
+  EXPECT_FLOAT_EQ(e.specularColorFactor.r, 0.0f);
+  EXPECT_FLOAT_EQ(e.specularColorFactor.g, 2.0f) << "specularColorFactor has no upper bound";
+  EXPECT_FLOAT_EQ(e.clearcoatFactor, 1.0f);
+  EXPECT_FLOAT_EQ(e.clearcoatRoughnessFactor, 0.0f);
+  const std::string warnings = allWarnings(*scene);
+  SALAMANDER_EXPECT_CONTAINS(warnings, "clamped.gltf");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "material 0 'coated': ior 0.5 is out of range [1, inf]; using 1");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "specularFactor -1 is out of range");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "clearcoatFactor 1.5 is out of range [0, 1]; using 1");
+}
+
+TEST(GltfMaterialExtensions, IorZeroIsClampedToOne) {
+  // KHR_materials_ior's schema: minimum 1.0, so 0 is not a valid ior either.
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  auto scene = loadGltf(writeTriangle(directory, Json::parse(R"({"KHR_materials_ior": {"ior": 0}})")), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FLOAT_EQ(scene->materials[0].extensions.ior, 1.0f);
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "ior 0 is out of range");
+}
+
+TEST(GltfMaterialExtensions, ATextureBeyondTheTexturesFailsNamingFileMaterialAndSlot) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({"KHR_materials_clearcoat": {"clearcoatFactor": 1.0,
+                                            "clearcoatRoughnessTexture": {"index": 7}}})");
+  auto scene = loadGltf(writeTriangle(directory, extensions, "beyond.gltf"), uncached());
+  ASSERT_FALSE(scene.ok());
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message, "beyond.gltf");
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message,
+                             "material 0 'coated' clearcoatRoughnessTexture: texture 7 does not exist (1 textures)");
+}
+
+TEST(GltfMaterialExtensions, ANegativeOrFractionalTextureIndexFails) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  for (const char* index : {"-1", "0.5"}) {
+    const Json extensions = Json::parse(std::string(R"({"KHR_materials_specular": {"specularTexture": {"index": )") +
+                                        index + "}}}");
+    auto scene = loadGltf(writeTriangle(directory, extensions), uncached());
+    ASSERT_FALSE(scene.ok()) << index;
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "specularTexture: texture index");
+  }
+}
+
+TEST(GltfMaterialExtensions, AnOverflowingFactorFails) {
+  // 1e39 overflows a float to infinity: refused like a core factor that is not finite.
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({"KHR_materials_clearcoat": {"clearcoatFactor": 1e39}})");
+  auto scene = loadGltf(writeTriangle(directory, extensions, "overflow.gltf"), uncached());
+  ASSERT_FALSE(scene.ok());
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message, "overflow.gltf");
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated': a factor is not finite");
+}
+
+}  // namespace
+}  // namespace salamander::scene
