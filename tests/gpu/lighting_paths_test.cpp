@@ -80,9 +80,10 @@ TEST_F(LightingPathsTest, FragmentAndComputeProduceTheSameImage) {
               difference[1] / pixels, difference[2] / pixels, largest);
 }
 
-// Materials with KHR_materials_* layers (clear coat on every other material, specular on the rest) are
-// redrawn by the forward materials pass after either lighting path, with the sun, shadows and the same
-// 64 extra lights: the two paths still give the same image.
+// Materials with KHR_materials_* layers (clear coat on every other material, specular on the rest, every
+// fourth one blended) are redrawn by the forward materials pass after either lighting path (the blended
+// ones by forward blend's layered pipeline), with the sun, shadows and the same 64 extra lights: the two
+// paths still give the same image.
 TEST_F(LightingPathsTest, MaterialExtensionsGiveTheSameImageOnBothPaths) {
   scene::CpuScene scene = scene::makeDefaultScene();
   for (std::size_t index = 0; index < scene.materials.size(); ++index) {
@@ -95,6 +96,10 @@ TEST_F(LightingPathsTest, MaterialExtensionsGiveTheSameImageOnBothPaths) {
       extensions.specular = true;
       extensions.specularFactor = 0.5f;
       extensions.specularColorFactor = glm::vec3(1.0f, 0.5f, 0.25f);
+    }
+    if (index % 4 == 3) {  // some blended ones too: forward blend's layered pipeline
+      scene.materials[index].alphaMode = scene::AlphaMode::Blend;
+      scene.materials[index].baseColorFactor.a = 0.6f;
     }
   }
   TestRender render = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);

@@ -1,5 +1,7 @@
 // Alpha-BLEND materials: forward-shaded after the deferred lighting, sorted back to front, depth-tested
-// (read-only) against the opaque depth, blended over the HDR image with the same lights and IBL.
+// (read-only) against the opaque depth, blended over the HDR image with the same lights and IBL. Those
+// whose material has a KHR_materials_* shading extension are drawn, in their place in that order, with a
+// second pipeline that evaluates the layered material (forward_layered.frag, lib/layered_material.glsl).
 #pragma once
 
 #include "core/result.h"
@@ -18,6 +20,8 @@ class ForwardBlendPass {
  private:
   gpu::UniquePipelineLayout layout_;
   gpu::UniquePipeline pipeline_;
+  gpu::UniquePipelineLayout layeredLayout_;  // layout_'s sets + set 3 (upload/material_extensions.h)
+  gpu::UniquePipeline layeredPipeline_;
 };
 
 }  // namespace salamander::passes
