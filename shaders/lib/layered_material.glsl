@@ -28,6 +28,7 @@ layout(set = 3, binding = 5) uniform sampler2D clearcoatNormalTexture;
 layout(set = 3, binding = 6) uniform sampler2D sheenColorTexture;
 layout(set = 3, binding = 7) uniform sampler2D sheenRoughnessTexture;
 layout(set = 3, binding = 8) uniform sampler2D sheenTables;  // upload/sheen_lut.h
+layout(set = 2, binding = 5) uniform samplerCube charlieMap;  // passes/ibl_bake: the sheen IBL
 
 struct LayeredSurface {
   Surface base;
@@ -264,10 +265,9 @@ vec3 layeredImageBasedLight(LayeredSurface surface, vec3 v, float clearcoatFresn
   vec3 metal = specularLight * layeredIblWeight(surface.base.baseColor, 1.0, NdotV, roughness, fab);
   vec3 color = mix(dielectric, metal, surface.base.metallic);
   if (maxComponent(surface.sheenColor) > 0.0) {
-    // The Sample Viewer samples a Charlie-prefiltered cube here; the GGX-prefiltered one at the sheen
-    // roughness stands in for it (docs/ARCHITECTURE.md, "Material extensions").
+    // The Charlie-prefiltered cube, looked up along the reflection as the Sample Viewer does.
     vec3 sheenLight =
-        textureLod(prefilteredMap, environmentDirection(reflect(-v, n)), surface.sheenRoughness * mips).rgb;
+        textureLod(charlieMap, environmentDirection(reflect(-v, n)), surface.sheenRoughness * mips).rgb;
     float charlie = texture(sheenTables, vec2(NdotV, surface.sheenRoughness)).g;
     vec3 sheen = sheenLight * surface.sheenColor * charlie;
     color = sheen + color * (1.0 - maxComponent(surface.sheenColor) * sheenAlbedo(NdotV, surface.sheenRoughness));

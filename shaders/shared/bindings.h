@@ -38,6 +38,7 @@ SHARED_CONST(uint, kIrradianceBinding, 1u);
 SHARED_CONST(uint, kPrefilteredBinding, 2u);
 SHARED_CONST(uint, kBrdfLutBinding, 3u);
 SHARED_CONST(uint, kEnvironmentCubeBinding, 4u);
+SHARED_CONST(uint, kCharlieCubeBinding, 5u);  // the sheen IBL (read by lib/layered_material.glsl only)
 
 SHARED_END
 

@@ -63,7 +63,8 @@ Status Renderer::initialize(const RendererOptions& options) {
                                             {shared::kIrradianceBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
                                             {shared::kPrefilteredBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
                                             {shared::kBrdfLutBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
-                                            {shared::kEnvironmentCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading}},
+                                            {shared::kEnvironmentCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
+                                            {shared::kCharlieCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading}},
                                            1, "lighting environment");
   shadowSampler_ = gpu::createSampler(context_, {.addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                                  .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
@@ -166,6 +167,8 @@ Status Renderer::resize(VkExtent2D extent) {
       gpu::imageWrite(shared::kBrdfLutBinding, environment_.brdfLut.view(), environment_.lutSampler.get(),
                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
       gpu::imageWrite(shared::kEnvironmentCubeBinding, environment_.environmentCube.view(), environment_.cubeSampler.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kCharlieCubeBinding, environment_.charlieCube.view(), environment_.cubeSampler.get(),
                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
   };
   if (environmentSet_ == VK_NULL_HANDLE) {

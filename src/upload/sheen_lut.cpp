@@ -98,8 +98,7 @@ float sheenDirectionalAlbedo(float cosine, float roughness) {
 
 float viewerSheenAlbedoScaling(float cosine, float roughness) {
   constexpr float kViewerMinimumRoughness = 0.25f;
-  const float albedo = std::min(sheenDirectionalAlbedo(cosine, std::max(roughness, kViewerMinimumRoughness)), 1.0f);
-  return std::pow(albedo, 1.0f / 2.2f);
+  return std::min(sheenDirectionalAlbedo(cosine, std::max(roughness, kViewerMinimumRoughness)), 1.0f);
 }
 
 std::vector<glm::vec2> sheenLookupTable(std::uint32_t size) {

@@ -1,10 +1,9 @@
 // The two tables of KHR_materials_sheen the layered material reads (lib/layered_material.glsl), computed on
 // the CPU when a scene has a sheen material (no file is read):
-//   r: the Sample Viewer's albedo-scaling table (its lut_sheen_E.png, which it samples as linear data):
-//      E(cos, max(roughness, 0.25))^(1/2.2), clamped at 1, where E is the directional albedo of the sheen
-//      lobe (Charlie distribution, lambda-fit visibility). Measured against that file (tests/unit/
-//      sheen_lut_test.cpp): its rows below roughness 0.25 repeat that row, and its values are E
-//      gamma-encoded; the viewer scales the base below the sheen by 1 - max(colour) * r, so this does too;
+//   r: the Sample Viewer's albedo-scaling table (its lut_sheen_E.png): E(cos, max(roughness, 0.25)),
+//      clamped at 1, where E is the directional albedo of the sheen lobe (Charlie distribution, lambda-fit
+//      visibility). Measured against that file (tests/unit/sheen_lut_test.cpp): its rows below roughness
+//      0.25 repeat that row; the viewer scales the base below the sheen by 1 - max(colour) * r, so this does too;
 //   g: the Sample Viewer's split-sum term of its Charlie IBL (its ibl_filtering LUT's third channel, with its
 //      own sampling and Ashikhmin visibility, reproduced exactly with 512 Hammersley samples per texel).
 // Texel (x, y) of a size x size table holds cos = (x + 0.5) / size and roughness = (y + 0.5) / size.

@@ -31,6 +31,10 @@ inline const std::vector<MaterialReference>& materialReferences() {
       {"ClearCoatTest", "materials/ClearCoatTest/glTF-Binary/ClearCoatTest.glb"},
       {"ClearCoatCarPaint", "materials/ClearCoatCarPaint/glTF-Binary/ClearCoatCarPaint.glb"},
       {"TextureTransformMultiTest", "materials/TextureTransformMultiTest/glTF-Binary/TextureTransformMultiTest.glb"},
+      {"SheenCloth", "materials/SheenCloth/glTF/SheenCloth.gltf"},
+      // Not yet: SheenChair (its references are in the folder) reaches 23.0 dB (tone mapping none) and
+      // 24.6 dB (PBR Neutral), not 30: its sheen cushion renders about 15% darker than the viewer's in
+      // every channel (the wood and metal match); SheenCloth, with sheen textures, passes. Issue 15.
   };
   return references;
 }

@@ -1,8 +1,9 @@
 // The sheen tables of upload/sheen_lut.h: the albedo-scaling channel stays in [0, 1], the directional albedo
 // grows with roughness as the Charlie lobe widens, and the channel matches the Khronos Sample Viewer's own
-// table (its lut_sheen_E.png, in ../shared/tools/khronos-reference; skipped when absent) within 0.045 (the
-// worst, 0.04, at grazing cos 0.1, where the quadrature and the file's 8 bits as read here differ most): the
-// file holds E gamma-encoded (1/2.2), with the rows under roughness 0.25 equal to that row.
+// table (its lut_sheen_E.png, in ../shared/tools/khronos-reference; skipped when absent): the file stores E
+// gamma-encoded (1/2.2, with an ICC profile the browser applies), its rows under roughness 0.25 equal that
+// row; within 0.045 of the decoded values (the worst at grazing cos 0.1, where the quadrature and the 8 bits
+// read here differ most).
 #include <cmath>
 #include <filesystem>
 
@@ -38,7 +39,8 @@ TEST(SheenLookupTable, MatchesTheSampleViewersTable) {
     for (const float cosine : {0.1f, 0.2f, 0.35f, 0.5f, 0.8f, 0.99f}) {
       const auto x = std::min<std::uint32_t>(static_cast<std::uint32_t>(cosine * image->width), image->width - 1);
       const auto y = std::min<std::uint32_t>(static_cast<std::uint32_t>(roughness * image->height), image->height - 1);
-      const float viewer = image->rgba8[(std::size_t{y} * image->width + x) * 4] / 255.0f;
+      // The file's first ICC profile makes the browser decode it: the viewer samples the stored value^2.2.
+      const float viewer = std::pow(image->rgba8[(std::size_t{y} * image->width + x) * 4] / 255.0f, 2.2f);
       const float ours = viewerSheenAlbedoScaling(cosine, roughness);
       worst = std::max(worst, static_cast<double>(std::abs(viewer - ours)));
       EXPECT_NEAR(ours, viewer, 0.045) << "cos " << cosine << ", roughness " << roughness;

@@ -81,6 +81,8 @@ Result<BakeKernels> createBakeKernels(gpu::GpuContext& context, std::uint32_t so
                                 &kernels.irradiance));
   SALAMANDER_TRY(createPipeline(context, kernels.filterLayout.get(), "ibl_prefilter.comp", "ibl prefilter",
                                 &kernels.prefilter));
+  SALAMANDER_TRY(createPipeline(context, kernels.filterLayout.get(), "ibl_prefilter_charlie.comp",
+                                "ibl charlie prefilter", &kernels.charliePrefilter));
   SALAMANDER_TRY(createPipeline(context, kernels.lutLayout.get(), "ibl_brdf_lut.comp", "ibl brdf lut",
                                 &kernels.brdfLut));
   return kernels;
@@ -189,7 +191,7 @@ void bakeIrradiance(gpu::GpuContext& context, BakeKernels& kernels, const Filter
 }
 
 void bakePrefiltered(gpu::GpuContext& context, BakeKernels& kernels, const FilterSource& source,
-                     const gpu::Image& prefiltered, std::uint32_t sampleCount) {
+                     const gpu::Image& prefiltered, std::uint32_t sampleCount, VkPipeline kernel) {
   const std::uint32_t mips = prefiltered.mipLevels();
   const std::uint32_t size = prefiltered.extent().width;
   frame::RenderGraph graph = makeGraph(context);
@@ -213,7 +215,7 @@ void bakePrefiltered(gpu::GpuContext& context, BakeKernels& kernels, const Filte
     graph.addPass(fmt::format("ibl prefilter mip {} (roughness {:.2f})", mip, parameters[mip].roughness),
                   {{input, Use::SampledCompute}, {output, Use::StorageWriteCompute}}, {},
                   [&, mip](VkCommandBuffer commandBuffer) {
-                    dispatchKernel(commandBuffer, kernels.prefilter.get(), kernels.filterLayout.get(), sets[mip],
+                    dispatchKernel(commandBuffer, kernel, kernels.filterLayout.get(), sets[mip],
                                    parameters[mip], parameters[mip].faceSize, 6);
                   });
     finishSampled(graph, output);

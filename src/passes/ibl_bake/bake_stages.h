@@ -25,6 +25,7 @@ struct BakeKernels {
   gpu::UniquePipeline equirect;
   gpu::UniquePipeline irradiance;
   gpu::UniquePipeline prefilter;
+  gpu::UniquePipeline charliePrefilter;  // the sheen cube (ibl_prefilter_charlie.comp)
   gpu::UniquePipeline brdfLut;
 };
 
@@ -69,9 +70,10 @@ struct FilterSource {
 
 void bakeIrradiance(gpu::GpuContext& context, BakeKernels& kernels, const FilterSource& source,
                     const gpu::Image& irradiance, std::uint32_t sampleCount);
-// Mip m holds roughness m / (mips - 1) (roughness 0 when there is one mip).
+// Mip m holds roughness m / (mips - 1) (roughness 0 when there is one mip). `kernel`: kernels.prefilter (GGX)
+// or kernels.charliePrefilter (the sheen cube).
 void bakePrefiltered(gpu::GpuContext& context, BakeKernels& kernels, const FilterSource& source,
-                     const gpu::Image& prefiltered, std::uint32_t sampleCount);
+                     const gpu::Image& prefiltered, std::uint32_t sampleCount, VkPipeline kernel);
 void bakeBrdfLut(gpu::GpuContext& context, BakeKernels& kernels, const gpu::Image& lut, std::uint32_t sampleCount);
 
 }  // namespace salamander::passes::ibl

@@ -210,6 +210,11 @@ Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrIm
                                    0, "ibl prefiltered cube");
     if (!prefiltered) return prefiltered.error();
     environment.prefilteredCube = std::move(*prefiltered);
+    const std::uint32_t charlieSize = std::max(settings.prefilteredSize / 2, 1u << (environment.prefilteredMips - 1));
+    auto charlie = createImage(context, kCubeFormat, charlieSize, environment.prefilteredMips, true, 0,
+                               "ibl charlie cube");
+    if (!charlie) return charlie.error();
+    environment.charlieCube = std::move(*charlie);
     auto lut = createImage(context, kLutFormat, settings.brdfLutSize, 1, false, 0, "ibl brdf lut");
     if (!lut) return lut.error();
     environment.brdfLut = std::move(*lut);
@@ -221,8 +226,8 @@ Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrIm
       context, {.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST, .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                 .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, .maxLod = 0.0f, .name = "ibl lut sampler"});
 
-  // Sets: equirect, irradiance, one per prefiltered mip.
-  auto kernels = ibl::createBakeKernels(context, 2 + environment.prefilteredMips);
+  // Sets: equirect, irradiance, one per prefiltered mip and one per Charlie mip.
+  auto kernels = ibl::createBakeKernels(context, 2 + 2 * environment.prefilteredMips);
   if (!kernels) return kernels.error();
 
   auto start = Clock::now();
@@ -236,7 +241,10 @@ Result<Environment> bakeEnvironment(gpu::GpuContext& context, const scene::HdrIm
   environment.timings.irradianceMs = millisecondsSince(start);
 
   start = Clock::now();
-  ibl::bakePrefiltered(context, *kernels, source, environment.prefilteredCube, settings.specularSamples);
+  ibl::bakePrefiltered(context, *kernels, source, environment.prefilteredCube, settings.specularSamples,
+                       kernels->prefilter.get());
+  ibl::bakePrefiltered(context, *kernels, source, environment.charlieCube, settings.sheenSamples,
+                       kernels->charliePrefilter.get());
   environment.timings.prefilterMs = millisecondsSince(start);
 
   start = Clock::now();

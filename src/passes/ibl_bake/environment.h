@@ -1,7 +1,7 @@
 // The lighting environment baked at load time on the GPU from an equirectangular HDR image:
 //   environment cube (mips, sampled sharp by the skybox), diffuse irradiance cube, GGX-prefiltered
-//   specular cube (mip m holds roughness m / (mips - 1)), and the split-sum BRDF LUT (NdotV, roughness)
-//   -> (scale, bias) for the Fresnel term.
+//   specular cube (mip m holds roughness m / (mips - 1)), the Charlie-prefiltered sheen cube (the same
+//   mips), and the split-sum BRDF LUT (NdotV, roughness) -> (scale, bias) for the Fresnel term.
 // Orientation: cube texel for world direction r holds the panorama at the Sample Viewer's default
 // rotation: w = (r.z, r.y, -r.x), u = 0.5 + atan2(w.z, w.x) / (2 pi), v = acos(w.y) / pi (src/scene/equirect.h).
 #pragma once
@@ -27,6 +27,7 @@ struct EnvironmentSettings {
   std::uint32_t prefilteredSize = 256;   // mip 0 face size of the specular cube
   std::uint32_t prefilteredMips = 5;     // mip m holds roughness m / (prefilteredMips - 1)
   std::uint32_t specularSamples = 1024;  // GGX importance samples per texel
+  std::uint32_t sheenSamples = 64;       // Charlie importance samples per texel (the viewer's sheen count)
   std::uint32_t irradianceSamples = 2048;
   std::uint32_t brdfLutSize = 128;
   std::uint32_t brdfSamples = 512;
@@ -46,6 +47,9 @@ struct Environment {
   gpu::Image environmentCube;  // R16G16B16A16_SFLOAT, 6 layers, full mips
   gpu::Image irradianceCube;   // R16G16B16A16_SFLOAT, 6 layers
   gpu::Image prefilteredCube;  // R16G16B16A16_SFLOAT, 6 layers, prefilteredMips mips
+  // The same for the Charlie distribution: KHR_materials_sheen's IBL (lib/layered_material.glsl), mip m at
+  // sheen roughness m / (mips - 1), half the prefiltered cube's face size (the lobe is wide).
+  gpu::Image charlieCube;
   gpu::Image brdfLut;          // R16G16_SFLOAT (R scale, G bias)
   gpu::UniqueSampler cubeSampler;  // linear, mipmapped, clamp
   gpu::UniqueSampler lutSampler;   // linear, clamp, no mips
