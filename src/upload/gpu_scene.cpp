@@ -118,7 +118,7 @@ struct DefaultTextures {
 template <typename SlotAnisotropy, typename TextureFor>
 Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader, const std::vector<scene::Material>& materials,
                         const SlotAnisotropy& slotAnisotropy, DefaultTextures defaults, const TextureFor& textureFor,
-                        GpuScene& scene) {
+                        bool sampleViewer, GpuScene& scene) {
   std::vector<shared::MaterialExtensionData> data;
   for (const scene::Material& material : materials) data.push_back(toExtensionData(material, slotAnisotropy));
   auto buffer = gpu::Buffer::create(context, {.size = data.size() * sizeof(shared::MaterialExtensionData),
@@ -131,7 +131,8 @@ Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader, const
   // The sheen tables, only for a scene with a sheen material (the binding gets the white default otherwise).
   VkImageView sheenView = scene.textures[defaults.whiteLinear].view();
   if (std::any_of(materials.begin(), materials.end(), [](const scene::Material& m) { return m.extensions.sheen; })) {
-    const std::vector<glm::vec2> table = sheenLookupTable();
+    // Under the viewer's convention, its sheen: no albedo scaling (upload/sheen_lut.h says why).
+    const std::vector<glm::vec2> table = sheenLookupTable(kSheenLutSize, !sampleViewer);
     std::vector<std::uint16_t> halves;
     for (const glm::vec2& entry : table) {
       halves.push_back(static_cast<std::uint16_t>(glm::packHalf1x16(entry.x)));
@@ -328,7 +329,7 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     gpuScene.materialSets.push_back(gpuScene.materialTable.allocate(writes, "material " + material.name));
   }
   SALAMANDER_TRY(uploadExtensions(context, uploader, materials, slotAnisotropy, {*whiteLinear, *whiteSrgb, *normalDefault},
-                                  textureFor, gpuScene));
+                                  textureFor, options.sampleViewerFiltering, gpuScene));
   uploader.flush();
 
   // --- draws

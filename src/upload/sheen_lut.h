@@ -18,8 +18,12 @@ namespace salamander::upload {
 
 inline constexpr std::uint32_t kSheenLutSize = 32;
 
-// size * size entries, row by row (roughness rows, cos columns).
-std::vector<glm::vec2> sheenLookupTable(std::uint32_t size = kSheenLutSize);
+// size * size entries, row by row (roughness rows, cos columns). `albedoScaling` false: the r channel is 0,
+// which leaves the base below the sheen unscaled, as the Sample Viewer 1.1.0 renders it: it marks its
+// lut_sheen_E texture "initialized" without ever uploading the file, so its shader samples zeros (measured:
+// SheenChair against the viewer's render, 23.0 dB with the scaling, see tests/fidelity/material_references.h).
+// The uploader passes false under the viewer's convention (UploadOptions::sampleViewerFiltering).
+std::vector<glm::vec2> sheenLookupTable(std::uint32_t size = kSheenLutSize, bool albedoScaling = true);
 
 // The directional albedo of the sheen lobe at one point, by quadrature (not clamped: the lambda fit's
 // visibility lets it exceed 1 at grazing angles for roughness under about 0.2).

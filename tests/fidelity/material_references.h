@@ -32,9 +32,9 @@ inline const std::vector<MaterialReference>& materialReferences() {
       {"ClearCoatCarPaint", "materials/ClearCoatCarPaint/glTF-Binary/ClearCoatCarPaint.glb"},
       {"TextureTransformMultiTest", "materials/TextureTransformMultiTest/glTF-Binary/TextureTransformMultiTest.glb"},
       {"SheenCloth", "materials/SheenCloth/glTF/SheenCloth.gltf"},
-      // Not yet: SheenChair (its references are in the folder) reaches 23.0 dB (tone mapping none) and
-      // 24.6 dB (PBR Neutral), not 30: its sheen cushion renders about 15% darker than the viewer's in
-      // every channel (the wood and metal match); SheenCloth, with sheen textures, passes. Issue 15.
+      // With the sheen's albedo scaling (which the viewer 1.1.0 never applies, upload/sheen_lut.h) this
+      // model reached only 23.0 dB (tone mapping none): its cushion 15% darker in every channel.
+      {"SheenChair", "materials/SheenChair/glTF/SheenChair.gltf"},
   };
   return references;
 }
