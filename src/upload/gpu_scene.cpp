@@ -131,8 +131,9 @@ Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader, const
   // The sheen tables, only for a scene with a sheen material (the binding gets the white default otherwise).
   VkImageView sheenView = scene.textures[defaults.whiteLinear].view();
   if (std::any_of(materials.begin(), materials.end(), [](const scene::Material& m) { return m.extensions.sheen; })) {
-    // Under the viewer's convention, its sheen: no albedo scaling (upload/sheen_lut.h says why).
-    const std::vector<glm::vec2> table = sheenLookupTable(kSheenLutSize, !sampleViewer);
+    // Under the viewer's convention, its sheen (upload/sheen_lut.h says how and why).
+    const std::vector<glm::vec2> table =
+        sheenLookupTable(kSheenLutSize, sampleViewer ? SheenConvention::SampleViewer : SheenConvention::Physical);
     std::vector<std::uint16_t> halves;
     for (const glm::vec2& entry : table) {
       halves.push_back(static_cast<std::uint16_t>(glm::packHalf1x16(entry.x)));

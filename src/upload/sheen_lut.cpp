@@ -101,16 +101,19 @@ float viewerSheenAlbedoScaling(float cosine, float roughness) {
   return std::min(sheenDirectionalAlbedo(cosine, std::max(roughness, kViewerMinimumRoughness)), 1.0f);
 }
 
-std::vector<glm::vec2> sheenLookupTable(std::uint32_t size, bool albedoScaling) {
+std::vector<glm::vec2> sheenLookupTable(std::uint32_t size, SheenConvention convention) {
   std::vector<glm::vec2> table(std::size_t{size} * size);
   for (std::uint32_t y = 0; y < size; ++y) {
     const double roughness = (y + 0.5) / size;
     for (std::uint32_t x = 0; x < size; ++x) {
       const double cosine = (x + 0.5) / size;
-      table[std::size_t{y} * size + x] =
-          glm::vec2(albedoScaling ? viewerSheenAlbedoScaling(static_cast<float>(cosine), static_cast<float>(roughness))
-                                  : 0.0f,
-                    static_cast<float>(viewerCharlieLut(cosine, roughness)));
+      if (convention == SheenConvention::SampleViewer) {
+        table[std::size_t{y} * size + x] = glm::vec2(0.0f, static_cast<float>(viewerCharlieLut(cosine, roughness)));
+      } else {
+        const float albedo =
+            std::min(sheenDirectionalAlbedo(static_cast<float>(cosine), static_cast<float>(roughness)), 1.0f);
+        table[std::size_t{y} * size + x] = glm::vec2(albedo, albedo);
+      }
     }
   }
   return table;

@@ -137,18 +137,21 @@ TEST_F(FurnaceTest, AlbedoOneSpheresReflectExactlyTheUniformEnvironment) {
 
 // The KHR_materials_* layers in the same furnace (passes/forward_materials): a clear coat (its Fresnel mixes
 // the coat's reflection of the uniform environment over the base, both 1), a weighted and coloured specular
-// (the dielectric's Fresnel mixes its specular over its diffuse, both 1), and both together, at the sphere's
-// roughness and at the opposite coat roughness: every sphere must still read 1 within the bounds above.
+// (the dielectric's Fresnel mixes its specular over its diffuse, both 1), a sheen (its IBL reflects colour * E,
+// what the albedo scaling takes from the base: upload/sheen_lut.h, the physical convention), and them
+// together, at several roughness values: every sphere must still read 1 within the bounds above.
 struct LayerCase {
   const char* name;
   bool clearcoat;
   bool specular;
+  bool sheen = false;
 };
 
 TEST_F(FurnaceTest, MaterialLayersKeepTheBalance) {
   const scene::CpuScene base = scene::makeFurnaceScene(kColumns);
   for (const LayerCase layer : {LayerCase{"clearcoat", true, false}, LayerCase{"specular", false, true},
-                                LayerCase{"clearcoat+specular", true, true}}) {
+                                LayerCase{"clearcoat+specular", true, true}, LayerCase{"sheen", false, false, true},
+                                LayerCase{"clearcoat+specular+sheen", true, true, true}}) {
     scene::CpuScene scene = base;
     for (std::size_t index = 0; index < scene.materials.size(); ++index) {
       scene::MaterialExtensions& extensions = scene.materials[index].extensions;
@@ -156,6 +159,13 @@ TEST_F(FurnaceTest, MaterialLayersKeepTheBalance) {
         extensions.clearcoat = true;
         extensions.clearcoatFactor = 1.0f;
         extensions.clearcoatRoughnessFactor = 1.0f - scene.materials[index].roughnessFactor;
+      }
+      if (layer.sheen) {
+        // Grey sheen (the scaling takes max(colour) * E from every channel), roughness 0.25 .. 1 across the
+        // columns (the Charlie cube's mip 0, roughness 0, is black, as the viewer's is).
+        extensions.sheen = true;
+        extensions.sheenColorFactor = glm::vec3(0.8f);
+        extensions.sheenRoughnessFactor = 0.25f + 0.75f * scene.materials[index].roughnessFactor;
       }
       if (layer.specular) {
         extensions.specular = true;

@@ -17,7 +17,7 @@ namespace salamander::upload {
 namespace {
 
 TEST(SheenLookupTable, AlbedoIsAFraction) {
-  const std::vector<glm::vec2> table = sheenLookupTable();
+  const std::vector<glm::vec2> table = sheenLookupTable(kSheenLutSize, SheenConvention::Physical);
   ASSERT_EQ(table.size(), std::size_t{kSheenLutSize} * kSheenLutSize);
   for (const glm::vec2& entry : table) {
     EXPECT_GE(entry.x, 0.0f);
@@ -25,15 +25,19 @@ TEST(SheenLookupTable, AlbedoIsAFraction) {
     EXPECT_GE(entry.y, 0.0f);
     EXPECT_TRUE(std::isfinite(entry.y));
   }
+  for (const glm::vec2& entry : sheenLookupTable(kSheenLutSize, SheenConvention::SampleViewer)) {
+    EXPECT_GE(entry.y, 0.0f);
+    EXPECT_LT(entry.y, 3.0f) << "the viewer's Charlie term (its LUT's maximum is 2.5)";
+  }
   EXPECT_GT(sheenDirectionalAlbedo(0.5f, 1.0f), sheenDirectionalAlbedo(0.5f, 0.3f)) << "rougher sheen reflects more";
 }
 
-TEST(SheenLookupTable, WithoutAlbedoScalingTheFirstChannelIsZero) {
-  const std::vector<glm::vec2> scaled = sheenLookupTable(8, true);
-  const std::vector<glm::vec2> unscaled = sheenLookupTable(8, false);
-  for (std::size_t index = 0; index < scaled.size(); ++index) {
-    EXPECT_EQ(unscaled[index].x, 0.0f);
-    EXPECT_EQ(unscaled[index].y, scaled[index].y) << "the Charlie term does not change";
+TEST(SheenLookupTable, ConventionsDifferAsDocumented) {
+  const std::vector<glm::vec2> physical = sheenLookupTable(8, SheenConvention::Physical);
+  const std::vector<glm::vec2> viewer = sheenLookupTable(8, SheenConvention::SampleViewer);
+  for (std::size_t index = 0; index < physical.size(); ++index) {
+    EXPECT_EQ(physical[index].x, physical[index].y) << "physical: the IBL sheen reflects what the scaling takes";
+    EXPECT_EQ(viewer[index].x, 0.0f) << "the viewer never scales the base";
   }
 }
 
