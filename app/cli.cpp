@@ -126,9 +126,13 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
                      "cube centre: a ~10% wider background), for side-by-side comparisons");
     command.add_flag("--sample-viewer", options.sampleViewer,
                      "the Khronos Sample Viewer's conventions: --gamma-output --sample-viewer-background --sun off, and "
-                     "its texture filtering (linear minification on mipmapped samplers; see docs/FIDELITY.md)");
+                     "its texture filtering (linear minification on mipmapped samplers; see docs/FIDELITY.md) and "
+                     "its sheen (no albedo scaling: docs/ARCHITECTURE.md)");
     command.add_option("--shadow-resolution", options.shadowResolution, "shadow cascade size in texels (default 2048)");
     command.add_option("--env-size", options.environmentSize, "environment cube face size for the IBL bake");
+    command.add_option("--variant", options.variant,
+                       "KHR_materials_variants: render the materials of the variant NAME (default: the file's "
+                       "default materials)");
     command.add_option("--animation", options.animation,
                        "glTF animations to play: all (default), none, an animation's NAME, or INDEX[,INDEX...]; each "
                        "loops at its own duration, like the Khronos Sample Viewer");

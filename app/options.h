@@ -45,6 +45,7 @@ struct Options {
   // Animation (issue 14): which animations play (scene::selectAnimations), the pose's time in seconds
   // (headless: exactly this time; window: where the clock starts) and the window clock's speed.
   std::string animation = "all";
+  std::string variant;  // KHR_materials_variants: a variant's name (--variant), empty for the default materials
   double animationTime = 0.0;
   double animationSpeed = 1.0;
 };

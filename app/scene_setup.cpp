@@ -18,7 +18,9 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 Result<scene::CpuScene> loadCpuScene(const Options& options) {
   if (options.scenePath.empty()) return scene::makeDefaultScene();
   // Only uploaded: cached textures may stay on disk until the uploader reads them (GltfLoadOptions).
-  return scene::loadGltf(options.scenePath, {.keepCachedPixelsOnDisk = true});
+  scene::GltfLoadOptions load{.keepCachedPixelsOnDisk = true};
+  load.variant = options.variant;
+  return scene::loadGltf(options.scenePath, load);
 }
 
 Result<scene::HdrImage> loadPanorama(const Options& options) {

@@ -124,7 +124,8 @@ LayeredSurface layeredSurface(MaterialData material, MaterialExtensionData exten
       surface.clearcoat *= sampleExtension(clearcoatTexture, extensions, 2u, surfaceInput.coordinates).r;
     }
     if ((extensions.textureFlags & kHasClearcoatRoughnessTexture) != 0u) {
-      surface.clearcoatRoughness *= sampleExtension(clearcoatRoughnessTexture, extensions, 3u, surfaceInput.coordinates).g;
+      surface.clearcoatRoughness *=
+          sampleExtension(clearcoatRoughnessTexture, extensions, 3u, surfaceInput.coordinates).g;
     }
     surface.clearcoatRoughness = clamp(surface.clearcoatRoughness, 0.0, 1.0);
     surface.clearcoatNormal = tbn[2];
@@ -213,7 +214,8 @@ vec3 layeredLight(LayeredSurface surface, vec3 v, vec3 l, vec3 irradiance, float
   vec3 dielectricFresnel = weightedF0 + (vec3(surface.specularWeight) - weightedF0) * pow(1.0 - VdotH, 5.0);
   vec3 metalFresnel = fresnelSchlick(surface.base.baseColor, VdotH);
   vec3 diffuse = irradiance * NdotL * surface.base.baseColor / PI;
-  vec3 specular = irradiance * NdotL * distributionGgx(NdotH, alpha) * visibilitySmithGgxCorrelated(NdotV, NdotL, alpha);
+  vec3 specular =
+      irradiance * NdotL * distributionGgx(NdotH, alpha) * visibilitySmithGgxCorrelated(NdotV, NdotL, alpha);
   vec3 color = mix(mix(diffuse, specular, dielectricFresnel), metalFresnel * specular, surface.base.metallic);
   if (maxComponent(surface.sheenColor) > 0.0) {
     vec3 sheen = NdotL > 0.0 ? irradiance * NdotL * surface.sheenColor *

@@ -44,6 +44,9 @@ inline constexpr std::array kGltfExtensions = {
     GltfExtension{"KHR_materials_sheen", GltfExtensionSupport::Implemented,
                   "a sheen layer over the base: colour and roughness, factors and textures "
                   "(passes/forward_materials)"},
+    GltfExtension{"KHR_materials_variants", GltfExtensionSupport::Implemented,
+                  "material variants: --variant NAME gives the primitives that variant's materials, else the "
+                  "defaults (scene/gltf_variants.cpp)"},
     GltfExtension{"KHR_texture_transform", GltfExtensionSupport::Implemented,
                   "UV offset, rotation, scale and texCoord override per texture slot (scene/gltf_materials.cpp)"},
     GltfExtension{"KHR_mesh_quantization", GltfExtensionSupport::Implemented,

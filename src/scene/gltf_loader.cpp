@@ -2,6 +2,7 @@
 // for the stages). This is the one translation unit that compiles tinygltf's implementation.
 #define TINYGLTF_IMPLEMENTATION
 #include "scene/gltf_internal.h"
+#include "scene/gltf_variants.h"
 
 #include <algorithm>
 #include <cctype>
@@ -264,6 +265,7 @@ Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptio
       !status.ok()) {
     return withFile(status.error());
   }
+  if (auto status = applyMaterialVariant(model, options.variant, scene); !status.ok()) return withFile(status.error());
   if (auto status = loadNodes(model, options.sceneIndex, scene, warnings); !status.ok()) {
     return withFile(status.error());
   }

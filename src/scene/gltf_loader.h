@@ -29,6 +29,9 @@ struct GltfLoadOptions {
   // in and stored to the geometry cache (scene/geometry_cache.h). The result is the same either way.
   bool useGeometryCache = true;
   std::filesystem::path geometryCacheDirectory;  // empty: GeometryCache::defaultDirectory()
+  // KHR_materials_variants: the variant whose materials replace the primitives' defaults (by name; a name the
+  // file lacks fails the load, listing its variants). Empty: the default materials.
+  std::string variant;
 };
 
 Result<CpuScene> loadGltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});

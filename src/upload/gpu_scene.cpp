@@ -116,13 +116,14 @@ struct DefaultTextures {
 // set-3 descriptor set per material table entry. `textureFor(slot, srgb, fallback)` gives a slot's texture
 // (index into scene.textures) and glTF sampler, creating the texture on first use.
 template <typename SlotAnisotropy, typename TextureFor>
-Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader, const std::vector<scene::Material>& materials,
-                        const SlotAnisotropy& slotAnisotropy, DefaultTextures defaults, const TextureFor& textureFor,
+Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader,
+                        const std::vector<scene::Material>& materials, const SlotAnisotropy& slotAnisotropy, DefaultTextures defaults, const TextureFor& textureFor,
                         bool sampleViewer, GpuScene& scene) {
   std::vector<shared::MaterialExtensionData> data;
   for (const scene::Material& material : materials) data.push_back(toExtensionData(material, slotAnisotropy));
   auto buffer = gpu::Buffer::create(context, {.size = data.size() * sizeof(shared::MaterialExtensionData),
-                                              .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                              .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                               .category = gpu::MemoryCategory::Geometry,
                                               .name = "material extension table"});
   if (!buffer) return buffer.error();
@@ -329,8 +330,9 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
     }
     gpuScene.materialSets.push_back(gpuScene.materialTable.allocate(writes, "material " + material.name));
   }
-  SALAMANDER_TRY(uploadExtensions(context, uploader, materials, slotAnisotropy, {*whiteLinear, *whiteSrgb, *normalDefault},
-                                  textureFor, options.sampleViewerFiltering, gpuScene));
+  SALAMANDER_TRY(uploadExtensions(context, uploader, materials, slotAnisotropy,
+                                  {*whiteLinear, *whiteSrgb, *normalDefault}, textureFor,
+                                  options.sampleViewerFiltering, gpuScene));
   uploader.flush();
 
   // --- draws

@@ -45,7 +45,8 @@ std::vector<gpu::BindingSlot> extensionSetBindings() {
     bindings.push_back({shared::kSpecularTextureBinding + texture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                         VK_SHADER_STAGE_FRAGMENT_BIT});
   }
-  bindings.push_back({shared::kSheenLutBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
+  bindings.push_back(
+      {shared::kSheenLutBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
   return bindings;
 }
 

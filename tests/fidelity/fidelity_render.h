@@ -50,9 +50,12 @@ class ModelRenderer {
   static Result<std::unique_ptr<ModelRenderer>> create(gpu::GpuContext& context, const std::filesystem::path& model,
                                                        const passes::Environment& environment, VkExtent2D extent,
                                                        const upload::UploadOptions& upload = {.sampleViewerFiltering = true},
-                                                       std::optional<double> animationTime = std::nullopt) {
+                                                       std::optional<double> animationTime = std::nullopt,
+                                                       const std::string& variant = {}) {
     std::unique_ptr<ModelRenderer> renderer(new ModelRenderer);
-    auto cpu = scene::loadGltf(model);
+    scene::GltfLoadOptions load;
+    load.variant = variant;  // KHR_materials_variants (empty: the default materials)
+    auto cpu = scene::loadGltf(model, load);
     if (!cpu) return cpu.error();
     upload::UploadOptions options = upload;
     scene::SceneAnimator animator;

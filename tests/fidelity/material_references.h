@@ -11,6 +11,7 @@
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,9 @@
 namespace salamander::fidelity {
 
 struct MaterialReference {
-  std::string model;  // the model's name: the stem of its references
+  std::string model;  // the stem of its references: the model's name, with its variant when it has one
   std::string asset;  // relative to ../shared/assets
+  std::string variant;  // KHR_materials_variants: rendered with --variant NAME (empty: default materials)
 };
 
 // The models whose extensions Salamander implements (README.md, "Material extensions").
@@ -35,6 +37,8 @@ inline const std::vector<MaterialReference>& materialReferences() {
       // With the sheen's albedo scaling (which the viewer 1.1.0 never applies, upload/sheen_lut.h) this
       // model reached only 23.0 dB (tone mapping none): its cushion 15% darker in every channel.
       {"SheenChair", "materials/SheenChair/glTF/SheenChair.gltf"},
+      {"SheenChair_peacock_velvet", "materials/SheenChair/glTF/SheenChair.gltf", "Peacock Velvet"},
+      {"MaterialsVariantsShoe_beach", "materials/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe.gltf", "beach"},
   };
   return references;
 }
@@ -53,6 +57,17 @@ inline Result<ReferenceView> readMaterialReference(const std::filesystem::path& 
   if (!view) return view.error();
   if (view->model.empty()) {
     return makeError("material fidelity: {}.json was not rendered from {}", (folder / stem).string(), reference.asset);
+  }
+  std::ifstream stream(folder / (stem + ".json"));
+  const nlohmann::json json = nlohmann::json::parse(stream, nullptr, false);
+  const nlohmann::json* variant = json.is_object() && json.contains("variant") ? &json["variant"] : nullptr;
+  const std::string recorded = variant != nullptr && variant->is_object() && variant->contains("name") &&
+                                       (*variant)["name"].is_string()
+                                   ? (*variant)["name"].get<std::string>()
+                                   : std::string{};
+  if (recorded != reference.variant) {
+    return makeError("material fidelity: {}.json was rendered with variant '{}', not '{}'", (folder / stem).string(),
+                     recorded, reference.variant);
   }
   return view;
 }

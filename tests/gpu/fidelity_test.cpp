@@ -475,7 +475,8 @@ class MaterialFidelityTest : public ::testing::TestWithParam<fidelity::MaterialR
 TEST_P(MaterialFidelityTest, MatchesTheSampleViewer) {
   FIDELITY_REQUIRE_SUITE(suite);
   const fidelity::MaterialReference& reference = GetParam();
-  const std::filesystem::path folder = std::filesystem::path(SALAMANDER_SOURCE_DIR) / "tests" / "reference" / "materials";
+  const std::filesystem::path folder =
+      std::filesystem::path(SALAMANDER_SOURCE_DIR) / "tests" / "reference" / "materials";
   const fidelity::ImageMetrics* metricsOf[2] = {};
   fidelity::ImageMetrics metrics[2];
   const ReferenceKind kinds[2] = {ReferenceKind::None, ReferenceKind::PbrNeutral};
@@ -489,21 +490,25 @@ TEST_P(MaterialFidelityTest, MatchesTheSampleViewer) {
     ASSERT_TRUE(image.ok()) << image.error().message;
     if (kind == 0) mask = fidelity::modelMask(*image);  // tone mapping none, background off: the model's pixels
     auto renderer = fidelity::ModelRenderer::create(*suite.context, view->model, *suite.environment,
-                                                    {image->width, image->height});
+                                                    {image->width, image->height}, {.sampleViewerFiltering = true},
+                                                    std::nullopt, reference.variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-    const output::ReadbackImage ours = (*renderer)->render(view->camera, fidelity::referenceSettings(*view, tonemappers[kind]));
+    const output::ReadbackImage ours =
+        (*renderer)->render(view->camera, fidelity::referenceSettings(*view, tonemappers[kind]));
     metrics[kind] = fidelity::compareLinear(fidelity::decodeGamma(ours), fidelity::decodeGamma(*image), mask);
     metricsOf[kind] = &metrics[kind];
-    writeImage(outputDirectory() / "fidelity" / "materials" / (reference.model + fidelity::projectReferenceSuffix(kinds[kind]) + ".png"),
-               strip(*image, ours, mask));
+    const std::string stem = reference.model + fidelity::projectReferenceSuffix(kinds[kind]);
+    writeImage(outputDirectory() / "fidelity" / "materials" / (stem + ".png"), strip(*image, ours, mask));
     ASSERT_GT(metrics[kind].pixels, 0u) << "the reference mask is empty";
     EXPECT_GE(metrics[kind].psnr, fidelity::kPassPsnr)
-        << reference.model << fidelity::projectReferenceSuffix(kinds[kind]) << ": MAE " << metrics[kind].meanAbsoluteError
-        << ", worst 1% " << metrics[kind].worstPercentError << "; reproduce with: salamander " << view->model.string()
+        << stem << ": MAE " << metrics[kind].meanAbsoluteError << ", worst 1% " << metrics[kind].worstPercentError
+        << "; reproduce with: salamander " << view->model.string()
         << " --headless --size " << image->width << "x" << image->height
-        << " --env venice_sunset_1k.hdr --sample-viewer --camera \"" << fidelity::cameraArgument(view->camera) << "\"";
+        << " --env venice_sunset_1k.hdr --sample-viewer"
+        << (reference.variant.empty() ? std::string{} : " --variant \"" + reference.variant + "\"") << " --camera \""
+        << fidelity::cameraArgument(view->camera) << "\"";
   }
-  std::printf("[fidelity] %s: PSNR %.2f dB (tone mapping none), %.2f dB (Khronos PBR Neutral) over %zu model pixels\n",
+  std::printf("[fidelity] %s: PSNR %.2f dB (tone mapping none), %.2f dB (Khronos PBR Neutral) over %zu pixels\n",
               reference.model.c_str(), metricsOf[0]->psnr, metricsOf[1]->psnr, metricsOf[0]->pixels);
 }
 

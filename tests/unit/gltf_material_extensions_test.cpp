@@ -3,6 +3,7 @@
 // naming the file and the material; a texture index beyond the file's textures fails the load with a message
 // naming the file, the material and the slot.
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -55,7 +56,7 @@ std::string allWarnings(const CpuScene& scene) {
 
 TEST(GltfMaterialExtensions, AreImplemented) {
   for (const char* name : {"KHR_materials_unlit", "KHR_materials_ior", "KHR_materials_specular",
-                           "KHR_materials_clearcoat", "KHR_materials_sheen"}) {
+                           "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_variants"}) {
     EXPECT_NE(findGltfExtension(name), nullptr) << name;
   }
 }
@@ -176,6 +177,49 @@ TEST(GltfMaterialExtensions, AnOverflowingFactorFails) {
   ASSERT_FALSE(scene.ok());
   SALAMANDER_EXPECT_CONTAINS(scene.error().message, "overflow.gltf");
   SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated': a factor is not finite");
+}
+
+// --- KHR_materials_variants
+
+fs::path writeVariants(const fs::path& directory) {
+  Json extensions = Json::object();
+  const fs::path path = writeTriangle(directory, extensions, "variants.gltf");
+  std::ifstream stream(path);
+  Json document = Json::parse(stream);
+  document["materials"].push_back({{"name", "blue"}});
+  document["extensionsUsed"] = {"KHR_materials_variants"};
+  document["extensions"]["KHR_materials_variants"]["variants"] = {{{"name", "red"}}, {{"name", "blue"}}};
+  document["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"] = {
+      {{"material", 1}, {"variants", {1}}}};
+  test::writeFile(path, document.dump(1));
+  return path;
+}
+
+TEST(GltfMaterialVariants, TheNamedVariantReplacesTheDefaultMaterial) {
+  const fs::path directory = test::scratchDirectory("salamander_material_variants");
+  const fs::path path = writeVariants(directory);
+  GltfLoadOptions options = uncached();
+  auto defaults = loadGltf(path, options);
+  ASSERT_TRUE(defaults.ok()) << defaults.error().message;
+  EXPECT_EQ(defaults->meshes[0].primitives[0].material, 0);
+  options.variant = "blue";
+  auto blue = loadGltf(path, options);
+  ASSERT_TRUE(blue.ok()) << blue.error().message;
+  EXPECT_EQ(blue->meshes[0].primitives[0].material, 1);
+  options.variant = "red";  // no mapping for it: the default stays
+  auto red = loadGltf(path, options);
+  ASSERT_TRUE(red.ok()) << red.error().message;
+  EXPECT_EQ(red->meshes[0].primitives[0].material, 0);
+}
+
+TEST(GltfMaterialVariants, AnUnknownVariantFailsListingTheFilesVariants) {
+  const fs::path directory = test::scratchDirectory("salamander_material_variants");
+  GltfLoadOptions options = uncached();
+  options.variant = "green";
+  auto scene = loadGltf(writeVariants(directory), options);
+  ASSERT_FALSE(scene.ok());
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message, "variants.gltf");
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message, "--variant 'green': the file has the variants 'red', 'blue'");
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ TEST(SheenLookupTable, ConventionsDifferAsDocumented) {
 
 TEST(SheenLookupTable, MatchesTheSampleViewersTable) {
   const std::filesystem::path shared = test::sharedDirectory();
-  const std::filesystem::path file = shared / "tools" / "khronos-reference" / "www" / "assets" / "images" / "lut_sheen_E.png";
+  const std::filesystem::path file =
+      shared / "tools" / "khronos-reference" / "www" / "assets" / "images" / "lut_sheen_E.png";
   if (shared.empty() || !std::filesystem::exists(file)) GTEST_SKIP() << "needs " << file;
   auto image = output::readPng(file);
   ASSERT_TRUE(image.ok()) << image.error().message;
