@@ -139,6 +139,25 @@ TEST_F(SynchronizationValidationTest, AlphaBlendModeTest) {
   renderAsset("AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", {96, 64});
 }
 
+TEST_F(SynchronizationValidationTest, MaterialExtensions) {
+  // KHR_materials_*: the forward materials pass and forward blend's layered pipeline have draws to record.
+  scene::CpuScene scene = scene::makeDefaultScene();
+  for (std::size_t index = 0; index < scene.materials.size(); ++index) {
+    scene::Material& material = scene.materials[index];
+    material.extensions.clearcoat = index % 2 == 0;
+    material.extensions.clearcoatFactor = 1.0f;
+    material.extensions.sheen = index % 3 == 0;
+    material.extensions.sheenColorFactor = glm::vec3(0.5f);
+    material.extensions.sheenRoughnessFactor = 0.5f;
+    material.extensions.unlit = index % 7 == 1;
+    if (index % 4 == 3) {
+      material.alphaMode = scene::AlphaMode::Blend;
+      material.baseColorFactor.a = 0.5f;
+    }
+  }
+  renderEveryVariant(scene, {96, 64}, VK_FORMAT_R8G8B8A8_SRGB);
+}
+
 TEST_F(SynchronizationValidationTest, Sponza) {
   // Many draws, textures and materials.
   renderAsset("Sponza/glTF-Draco-decoded/Sponza.gltf", {96, 64});
