@@ -63,7 +63,8 @@ Status Renderer::initialize(const RendererOptions& options) {
                                             {shared::kIrradianceBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
                                             {shared::kPrefilteredBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
                                             {shared::kBrdfLutBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
-                                            {shared::kEnvironmentCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading}},
+                                            {shared::kEnvironmentCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading},
+                                            {shared::kCharlieCubeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shading}},
                                            1, "lighting environment");
   shadowSampler_ = gpu::createSampler(context_, {.addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                                  .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
@@ -72,7 +73,8 @@ Status Renderer::initialize(const RendererOptions& options) {
                                                  .name = "shadow comparison sampler"});
   const passes::SharedLayouts layouts{.frame = frameTable_.layout(),
                                       .material = scene_.materialTable.layout(),
-                                      .environment = environmentTable_.layout()};
+                                      .environment = environmentTable_.layout(),
+                                      .extensions = scene_.extensionTable.layout()};
 
   // Lights: the scene's punctual lights (directional ones become the sun, chosen by the caller).
   for (const scene::Light& light : scene_.lights) {
@@ -122,6 +124,9 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto forward = passes::ForwardBlendPass::create(context_, layouts);
   if (!forward) return forward.error();
   forwardPass_ = std::move(forward).value();
+  auto forwardMaterials = passes::ForwardMaterialsPass::create(context_, layouts);
+  if (!forwardMaterials) return forwardMaterials.error();
+  forwardMaterialsPass_ = std::move(forwardMaterials).value();
   auto exposure = passes::ExposurePass::create(context_);
   if (!exposure) return exposure.error();
   exposurePass_ = std::move(exposure).value();
@@ -178,6 +183,8 @@ Status Renderer::resize(VkExtent2D extent) {
       gpu::imageWrite(shared::kBrdfLutBinding, environment_.brdfLut.view(), environment_.lutSampler.get(),
                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
       gpu::imageWrite(shared::kEnvironmentCubeBinding, environment_.environmentCube.view(), environment_.cubeSampler.get(),
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
+      gpu::imageWrite(shared::kCharlieCubeBinding, environment_.charlieCube.view(), environment_.cubeSampler.get(),
                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL),
   };
   if (environmentSet_ == VK_NULL_HANDLE) {
@@ -272,6 +279,7 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
 void Renderer::collectDraws(const CameraState& camera) {
   passFrame_.opaqueDraws.clear();
   passFrame_.blendDraws.clear();
+  passFrame_.extensionDraws.clear();
   const Frustum frustum = frustumFrom(uniforms_.viewProjection, camera.zfar <= 0.0f);
   auto distanceSquared = [&](const upload::GpuDraw* draw) {
     const glm::vec3 offset = draw->worldBounds.center() - camera.eye;
@@ -288,6 +296,9 @@ void Renderer::collectDraws(const CameraState& camera) {
             [&](auto a, auto b) { return distanceSquared(a) < distanceSquared(b); });
   std::sort(passFrame_.blendDraws.begin(), passFrame_.blendDraws.end(),
             [&](auto a, auto b) { return distanceSquared(a) > distanceSquared(b); });
+  for (const upload::GpuDraw* draw : passFrame_.opaqueDraws) {
+    if (draw->shadingExtensions) passFrame_.extensionDraws.push_back(draw);
+  }
   passFrame_.cascadeDraws.assign(shared::kCascadeCount, {});
   for (std::uint32_t cascade = 0; cascade < shared::kCascadeCount; ++cascade) {
     // The cascade box spans the whole scene along the light, so casters outside the view still cast.
@@ -365,6 +376,7 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   // Compute lighting writes the background itself (lib/background.glsl): 0.62 ms less at 4K where the sky
   // fills the view (the default scene, docs/PERF.md run 7).
   if (settings.lighting != LightingPath::Compute) skyboxPass_.addTo(graph, frameTargets_, passFrame_);
+  forwardMaterialsPass_.addTo(graph, frameTargets_, passFrame_);
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
   // Bloom on the final HDR image only (debug views show their buffers untouched); nothing at strength 0.
   const float bloomStrength = settings.debugView == shared::kViewFinal ? settings.bloomStrength : 0.0f;
