@@ -18,6 +18,9 @@ SHARED_CONST(uint, kSkinningWeightsBinding, 5u);         // this frame's morph w
 SHARED_CONST(uint, kSkinningPreviousBinding, 6u);        // vec4 previous positions, one per output vertex
 
 SHARED_CONST(uint, kSkinningGroupSize, 64u);  // vertices a workgroup; a job's vertices span ceil(count / 64) groups
+// A workgroup copies its job's joint and normal matrices into shared memory first when the skin has at most
+// this many joints (8 KiB of matrices); larger skins read them from the buffer.
+SHARED_CONST(uint, kSkinningSharedJoints, 64u);
 
 // Four joint influences of one vertex: joint indices as 16-bit halves (joints01 = j0 | j1 << 16).
 struct SkinInfluenceData {
@@ -54,7 +57,7 @@ struct DeformJob {
   uint weightOffset;      // first of its morphTargetCount weights in this frame's weights
   uint previousOffset;    // first of its vertexCount previous positions
   uint flags;             // kDeformFlatNormals
-  uint padding;
+  uint jointCount;        // its skin's joints (0: not skinned)
 };
 SHARED_CHECK(DeformJob, 48);
 

@@ -5,9 +5,10 @@
 namespace salamander::renderer {
 
 namespace {
-constexpr std::array<const char*, 13> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+constexpr std::array<const char*, 19> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
                                                     "depth",  "position", "ao",     "emissive",        "shadow-cascades",
-                                                    "irradiance", "light-count", "ssao"};
+                                                    "irradiance", "light-count", "clearcoat", "clearcoat-roughness",
+                                                    "clearcoat-normal", "specular", "sheen", "sheen-roughness", "ssao"};
 constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
 
 template <std::size_t N>

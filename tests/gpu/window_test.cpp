@@ -364,8 +364,9 @@ TEST(WindowKeyBindingsTest, NumberKeysTabAndTCycleViewsAndToneMappers) {
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   EXPECT_EQ(settings.debugView, shared::kViewLightCount);
+  settings.debugView = shared::kViewSheenRoughness;
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
-  EXPECT_EQ(settings.debugView, shared::kViewScreenSpaceAmbientOcclusion);
+  EXPECT_EQ(settings.debugView, shared::kViewScreenSpaceAmbientOcclusion) << "the last view";
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   EXPECT_EQ(settings.debugView, shared::kViewFinal) << "Tab wraps around";
   ui::applyKey(GLFW_KEY_TAB, GLFW_MOD_SHIFT, settings);
