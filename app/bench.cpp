@@ -5,6 +5,7 @@
 // thread time per frame (what the CPU spent, without waits). Table on stdout; with --stats FILE.json the
 // report JSON at FILE.json and Google Benchmark JSON at FILE.benchmark.json (app/bench_report.h).
 // bench/run_gpu_bench.sh runs the configurations docs/PERF.md records.
+#include <algorithm>
 #include <functional>
 #include <time.h>
 
@@ -19,6 +20,7 @@
 #include "core/log.h"
 #include "output/headless_session.h"
 #include "renderer/camera.h"
+#include "renderer/camera_path.h"
 
 namespace salamander::app {
 
@@ -28,27 +30,6 @@ double threadCpuMilliseconds() {
   timespec time{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &time);
   return static_cast<double>(time.tv_sec) * 1e3 + static_cast<double>(time.tv_nsec) * 1e-6;
-}
-
-// Deterministic: with a camera (--camera or the scene's) a slow +-0.05 rad sway of the view direction
-// about +Y, one period over the measured frames; without one an orbit around the scene's centre.
-renderer::CameraState cameraOnPath(const renderer::CameraState& base, bool orbit, std::uint32_t frame,
-                                   std::uint32_t frames) {
-  renderer::CameraState camera = base;
-  const float t = static_cast<float>(frame) / static_cast<float>(std::max(frames, 1u));
-  constexpr float kTurn = 6.2831853f;
-  if (orbit) {
-    const glm::vec3 offset = base.eye - base.target;
-    const float angle = t * kTurn;
-    camera.eye = base.target + glm::vec3(offset.x * std::cos(angle) - offset.z * std::sin(angle), offset.y,
-                                         offset.x * std::sin(angle) + offset.z * std::cos(angle));
-  } else {
-    const glm::vec3 forward = base.target - base.eye;
-    const float angle = 0.05f * std::sin(t * kTurn);
-    camera.target = base.eye + glm::vec3(forward.x * std::cos(angle) - forward.z * std::sin(angle), forward.y,
-                                         forward.x * std::sin(angle) + forward.z * std::cos(angle));
-  }
-  return camera;
 }
 
 std::string sceneLabel(const Options& options) {
@@ -97,7 +78,17 @@ int runBench(gpu::GpuContext& context, const Options& options) {
   const std::uint32_t frames = options.frames ? options.frames : 200;
   const bool orbit = options.camera.empty() && (*scene)->cpu.cameras.empty();
   const renderer::CameraState base = *camera;
-  auto cameraAt = [&](std::uint32_t frame) { return cameraOnPath(base, orbit, frame, frames); };
+  // The flythrough flies along the nave with a path camera (--camera, or a scene camera named BenchCamera).
+  const bool pathCamera = !options.camera.empty() ||
+                          std::any_of((*scene)->cpu.cameras.begin(), (*scene)->cpu.cameras.end(),
+                                      [](const scene::Camera& sceneCamera) { return sceneCamera.name == "BenchCamera"; });
+  const scene::Bounds& pathBounds = (*scene)->restBounds.valid() ? (*scene)->restBounds : (*scene)->cpu.bounds;
+  const bool flythrough = options.cameraPath == renderer::CameraPath::Flythrough;
+  auto cameraAt = [&](std::uint32_t frame) {
+    return flythrough ? renderer::flythroughCamera(base, pathBounds, pathCamera, frame)
+                      : renderer::swayCamera(base, orbit, frame, frames);
+  };
+  const char* pathName = flythrough ? (pathCamera ? "flythrough (nave)" : "flythrough (orbit)") : orbit ? "orbit" : "sway";
   // Animated scenes play on a deterministic 60 Hz clock from --time (warm-up frames included); the CPU pose
   // evaluation counts towards the frame's CPU time.
   LoadedScene& loaded = **scene;
@@ -118,7 +109,7 @@ int runBench(gpu::GpuContext& context, const Options& options) {
   const char* lighting = settings.lighting == renderer::LightingPath::Compute ? "compute" : "fragment";
   std::printf("bench: %s, %ux%u, lighting %s, %u extra lights, %u frames after %u warm-up, camera %s\n",
               sceneLabel(options).c_str(), options.width, options.height, lighting, options.extraLights, frames,
-              options.warmupFrames, orbit ? "orbit" : "sway");
+              options.warmupFrames, pathName);
   const RunReport report{.context = &context,
                          .options = &options,
                          .scene = scene->get(),
@@ -126,7 +117,8 @@ int runBench(gpu::GpuContext& context, const Options& options) {
                          .lightCount = headless.renderer().lightCount(),
                          .renderTargetBytes = headless.renderer().renderTargetBytes(),
                          .lightingPath = lighting,
-                         .gbufferPath = renderer::gbufferPathName(headless.renderer().gbufferPath())};
+                         .gbufferPath = renderer::gbufferPathName(headless.renderer().gbufferPath()),
+                         .cameraPath = pathName};
   std::printf("%s", formatReport(report).c_str());
   std::printf("  CPU thread time per frame: %.3f ms\n", cpuThreadMsPerFrame);
   if (options.statsPath.empty()) return 0;

@@ -156,6 +156,11 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   CLI::App* bench = app.add_subcommand("bench", "headless benchmark along a deterministic camera path");
   addCommon(*bench);
   bench->add_option("--warmup", options.warmupFrames, "frames excluded from the statistics (default 10)");
+  std::string cameraPath = "sway";
+  bench->add_option("--camera-path", cameraPath,
+                    "sway (default: a slow sway of the camera, or an orbit without one) or flythrough (along the "
+                    "nave and back with --camera or a BenchCamera, else an orbit; every shadow cascade changes "
+                    "every frame)");
 
   try {
     app.parse(argc, argv);
@@ -172,6 +177,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   if (bench->parsed()) {
     options.command = Command::Bench;
     options.headless = true;
+  }
+  if (!renderer::parseCameraPath(cameraPath, options.cameraPath)) {
+    return fail("--camera-path " + cameraPath + ": expected sway or flythrough");
   }
   if (!parseSize(size, options.width, options.height)) return fail("--size " + size + ": expected WxH, e.g. 1920x1080");
   if (!renderer::parseDebugView(view, options.settings.debugView)) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "renderer/camera_path.h"
 #include "renderer/render_settings.h"
 
 namespace salamander::app {
@@ -20,6 +21,7 @@ struct Options {
   bool headless = false;
   std::uint32_t frames = 0;  // 0: headless 4, window unlimited
   std::uint32_t warmupFrames = 10;
+  renderer::CameraPath cameraPath = renderer::CameraPath::Sway;  // bench --camera-path
   std::string outputPath;    // headless PNG (default out/salamander.png)
   std::string camera;        // --camera
   std::string statsPath;     // --stats

@@ -29,6 +29,10 @@ std::string formatReport(const RunReport& report) {
   text += fmt::format("scene: {}: {} nodes, {} primitives, {} triangles, {} materials, {} textures, {} lights\n",
                       sceneName(*report.options), statistics.nodes, statistics.primitives, statistics.triangles,
                       statistics.materials, statistics.textures, report.lightCount);
+  const scene::SceneMeshlets& meshlets = report.scene->cpu.meshlets;
+  text += fmt::format("meshlets: {} ({:.1f} triangles a meshlet, at most {} vertices / {} triangles)\n",
+                      meshlets.meshlets.size(), meshlets.trianglesPerMeshlet(), scene::kMeshletMaximumVertices,
+                      scene::kMeshletMaximumTriangles);
   text += fmt::format("resolution {}x{}, lighting {}, G-buffer {}\n", report.options->width, report.options->height,
                       report.lightingPath, report.gbufferPath);
   const LoadedScene& loaded = *report.scene;
@@ -75,7 +79,10 @@ Status writeReportJson(const RunReport& report, const std::string& path) {
   json["scene"] = {{"name", sceneName(*report.options)},  {"nodes", statistics.nodes},
                    {"primitives", statistics.primitives}, {"triangles", statistics.triangles},
                    {"materials", statistics.materials},   {"textures", statistics.textures},
-                   {"lights", report.lightCount}};
+                   {"lights", report.lightCount},
+                   {"meshlets", report.scene->cpu.meshlets.meshlets.size()},
+                   {"trianglesPerMeshlet", report.scene->cpu.meshlets.trianglesPerMeshlet()}};
+  if (report.cameraPath != nullptr) json["cameraPath"] = report.cameraPath;
   const LoadedScene& loaded = *report.scene;
   nlohmann::json playing = nlohmann::json::array();
   for (const std::uint32_t index : loaded.animator.activeAnimations()) playing.push_back(index);

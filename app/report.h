@@ -20,6 +20,7 @@ struct RunReport {
   unsigned long long renderTargetBytes = 0;
   const char* lightingPath = "compute";  // "compute" or "fragment", as rendered
   const char* gbufferPath = "raster";    // "raster" or "visibility", as rendered (the last frame)
+  const char* cameraPath = nullptr;      // bench: "sway", "orbit", "flythrough (nave)" or "flythrough (orbit)"
 };
 
 std::string formatReport(const RunReport& report);

@@ -68,6 +68,7 @@ Result<std::unique_ptr<LoadedScene>> loadScene(gpu::GpuContext& context, const O
   auto cpu = loadCpuScene(options);
   if (!cpu) return cpu.error();
   loaded->cpu = std::move(cpu).value();
+  scene::ensureMeshlets(loaded->cpu);  // the built-in scenes' (a glTF file's are made at load and cached)
   loaded->builtIn = options.scenePath.empty();
   for (const std::string& warning : loaded->cpu.warnings) log::warn("{}", warning);
   loaded->times.sceneParseMs = loaded->cpu.timings.parseMs;

@@ -51,6 +51,7 @@ vec3 debugColor(Surface surface, float depth, uint lightCount) {
       return colors[cascadeFor(viewDistance)] * (0.25 + 0.75 * sunVisibility(surface.position, surface.normal));
     }
     case kViewIrradiance: return texture(irradianceMap, environmentDirection(surface.normal)).rgb;
+    case kViewMeshlets: return surface.baseColor;  // the G-buffer paths wrote the meshlet's colour there
     case kViewLightCount: return heatMap(float(lightCount) / 64.0);
   }
   return vec3(1, 0, 1);

@@ -12,6 +12,8 @@ SHARED_CONST(uint, kFrameUniformsBinding, 0u);
 SHARED_CONST(uint, kLightsBinding, 1u);
 SHARED_CONST(uint, kMaterialsBinding, 2u);
 SHARED_CONST(uint, kVerticesBinding, 3u);  // read only where the device has no buffer device address
+// One uint per triangle of the index buffer: the meshlet it is in (scene/meshlets.h); read by --view meshlets.
+SHARED_CONST(uint, kMeshletIdsBinding, 4u);
 
 // Set 1 of geometry passes: one material's textures (no descriptor indexing on lavapipe).
 SHARED_CONST(uint, kMaterialSet, 1u);

@@ -23,6 +23,8 @@ SHARED_CONST(uint, kViewEmissive, 8u);
 SHARED_CONST(uint, kViewShadowCascades, 9u);
 SHARED_CONST(uint, kViewIrradiance, 10u);
 SHARED_CONST(uint, kViewLightCount, 11u);
+// A colour per meshlet (scene/meshlets.h), written into the G-buffer's albedo by both G-buffer paths.
+SHARED_CONST(uint, kViewMeshlets, 12u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);

@@ -68,7 +68,7 @@ struct DrawPushConstants {
   uint materialIndex;
   uint cascadeIndex;  // shadow pass: which cascade's view-projection to use
   uint drawIndex;     // GpuDraw::drawIndex: the visibility buffer's draw id (passes/visibility)
-  uint padding;
+  uint firstTriangle;  // firstIndex / 3: + gl_PrimitiveID is the triangle's index (the meshlet view)
 };
 SHARED_CHECK(DrawPushConstants, 88);
 SHARED_OFFSET(DrawPushConstants, vertexAddress, 64);

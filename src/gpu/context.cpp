@@ -217,6 +217,7 @@ Status GpuContext::initialize(const ContextOptions& options) {
   capabilities_.samplerAnisotropy = supported.features.features.samplerAnisotropy;
   capabilities_.maxAnisotropy = properties_.limits.maxSamplerAnisotropy;
   capabilities_.depthClamp = supported.features.features.depthClamp;
+  capabilities_.fragmentPrimitiveId = supported.features.features.geometryShader;
   capabilities_.visibilityBuffer = supported.features.features.geometryShader &&
                                    supported.features.features.shaderStorageImageExtendedFormats;
   // The ids are rendered and sampled; the G-buffer targets are rendered (raster path) or stored (resolve).

@@ -63,6 +63,8 @@ struct DeviceCapabilities {
   // image extended formats, and storage support for every G-buffer format (albedo through an RGBA8_UNORM
   // view). Where false, the G-buffer is always rasterized (passes/visibility/visibility_pass.h).
   bool visibilityBuffer = false;
+  // gl_PrimitiveID in fragment shaders (geometryShader): the rasterized G-buffer's --view meshlets.
+  bool fragmentPrimitiveId = false;
 };
 
 class GpuContext {

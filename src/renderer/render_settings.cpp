@@ -5,9 +5,9 @@
 namespace salamander::renderer {
 
 namespace {
-constexpr std::array<const char*, 12> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+constexpr std::array<const char*, 13> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
                                                     "depth",  "position", "ao",     "emissive",        "shadow-cascades",
-                                                    "irradiance", "light-count"};
+                                                    "irradiance", "light-count", "meshlets"};
 constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
 
 template <std::size_t N>

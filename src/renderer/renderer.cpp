@@ -55,7 +55,9 @@ Status Renderer::initialize(const RendererOptions& options) {
                                      {{shared::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, all},
                                       {shared::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
                                       {shared::kMaterialsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, all},
-                                      {shared::kVerticesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}},
+                                      {shared::kVerticesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT},
+                                      {shared::kMeshletIdsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                       VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT}},
                                      options.framesInFlight, "frame");
   const VkShaderStageFlags shading = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   environmentTable_ = gpu::DescriptorTable(context_,
@@ -99,7 +101,8 @@ Status Renderer::initialize(const RendererOptions& options) {
     frameSlot.set = frameTable_.allocate({gpu::bufferWrite(shared::kFrameUniformsBinding, frameSlot.uniforms.handle()),
                                           gpu::bufferWrite(shared::kLightsBinding, frameSlot.lights.handle()),
                                           gpu::bufferWrite(shared::kMaterialsBinding, scene_.materials.handle()),
-                                          gpu::bufferWrite(shared::kVerticesBinding, scene_.vertices.handle())},
+                                          gpu::bufferWrite(shared::kVerticesBinding, scene_.vertices.handle()),
+                                          gpu::bufferWrite(shared::kMeshletIdsBinding, scene_.meshletIds.handle())},
                                          "frame set " + std::to_string(slot));
     slots_.push_back(std::move(frameSlot));
   }

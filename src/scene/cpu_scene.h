@@ -16,6 +16,7 @@
 #include <glm/glm.hpp>
 
 #include "scene/animation.h"
+#include "scene/meshlets.h"
 #include "shared/scene_types.h"
 
 namespace salamander::scene {
@@ -171,6 +172,9 @@ struct Primitive {
   std::vector<Bounds> morphDeltaBounds;
   // The file gave no normals: flat ones were computed (triangles unwelded), and a deformed pose recomputes them.
   bool flatNormals = false;
+  // Its meshlets: CpuScene::meshlets.meshlets[firstMeshlet .. firstMeshlet + meshletCount) (scene/meshlets.h).
+  std::uint32_t firstMeshlet = 0;
+  std::uint32_t meshletCount = 0;
 };
 
 // Four joint influences of one vertex (one JOINTS_n/WEIGHTS_n pair): joint indices into the skin's joints,
@@ -292,6 +296,7 @@ struct CpuScene {
   std::vector<Skin> skins;
   std::vector<SkinInfluence> skinInfluences;  // Primitive::influenceOffset indexes it
   std::vector<MorphDelta> morphDeltas;        // Primitive::morphOffset indexes it
+  SceneMeshlets meshlets;  // Primitive::firstMeshlet indexes it; empty until buildMeshlets (scene/meshlets.h)
   Bounds bounds;  // world space, over all instances (of the current pose)
   LoadTimings timings;
   std::vector<std::string> warnings;

@@ -30,8 +30,10 @@ using cache_file::systemMessage;
 //   magic[8] version:u32 vertexBytes:u32 keyLength:u64 metaLength:u64 vertexCount:u64 indexCount:u64
 //   contentChecksum:u64 headerChecksum:u64 | key (GeometryCacheKey::encoded) | meta | vertices | indices
 // meta: meshCount:u32, per mesh nameLength:u32 name primitiveCount:u32, per primitive firstIndex:u32
-//   indexCount:u32 vertexOffset:u32 vertexCount:u32 material:i32 bounds:6 x f32; then warningCount:u32,
-//   per warning length:u32 text.
+//   indexCount:u32 vertexOffset:u32 vertexCount:u32 material:i32 bounds:6 x f32 firstMeshlet:u32
+//   meshletCount:u32; then warningCount:u32, per warning length:u32 text; then the meshlets (scene/meshlets.h),
+//   each array as count:u32 and its elements' bytes: meshlets (48 bytes each), vertices (u32), triangles (u8),
+//   triangleMeshlets (u32; 0 or indexCount / 3 of them).
 // headerChecksum covers the 56 bytes before it and the key; contentChecksum meta, vertices and indices.
 constexpr char kMagic[8] = {'S', 'A', 'L', 'G', 'E', 'O', 'M', '\x1a'};
 constexpr std::size_t kHeaderBytes = 64;
@@ -70,6 +72,15 @@ class Reader {
     offset_ += length;
     return true;
   }
+  template <typename T>
+  bool readArray(std::vector<T>& values) {
+    std::uint32_t count = 0;
+    if (!read(count) || count > remaining() / sizeof(T)) return false;
+    values.resize(count);
+    std::memcpy(values.data(), bytes_.data() + offset_, count * sizeof(T));
+    offset_ += count * sizeof(T);
+    return true;
+  }
   [[nodiscard]] std::size_t remaining() const { return bytes_.size() - offset_; }
 
  private:
@@ -94,7 +105,15 @@ std::uint64_t contentChecksumOf(std::span<const std::uint8_t> meta, std::span<co
   return textureCacheChecksum(asBytes(parts, sizeof(parts)));
 }
 
-std::vector<std::uint8_t> encodeMeta(std::span<const Mesh> meshes, std::span<const std::string> warnings) {
+template <typename T>
+void appendArray(std::vector<std::uint8_t>& out, const std::vector<T>& values) {
+  append(out, static_cast<std::uint32_t>(values.size()));
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(values.data());
+  out.insert(out.end(), bytes, bytes + values.size() * sizeof(T));
+}
+
+std::vector<std::uint8_t> encodeMeta(std::span<const Mesh> meshes, std::span<const std::string> warnings,
+                                     const SceneMeshlets& meshlets) {
   std::vector<std::uint8_t> meta;
   append(meta, static_cast<std::uint32_t>(meshes.size()));
   for (const Mesh& mesh : meshes) {
@@ -108,17 +127,23 @@ std::vector<std::uint8_t> encodeMeta(std::span<const Mesh> meshes, std::span<con
       append(meta, static_cast<std::int32_t>(primitive.material));
       for (int axis = 0; axis < 3; ++axis) append(meta, primitive.bounds.minimum[axis]);
       for (int axis = 0; axis < 3; ++axis) append(meta, primitive.bounds.maximum[axis]);
+      append(meta, primitive.firstMeshlet);
+      append(meta, primitive.meshletCount);
     }
   }
   append(meta, static_cast<std::uint32_t>(warnings.size()));
   for (const std::string& warning : warnings) appendString(meta, warning);
+  appendArray(meta, meshlets.meshlets);
+  appendArray(meta, meshlets.vertices);
+  appendArray(meta, meshlets.triangles);
+  appendArray(meta, meshlets.triangleMeshlets);
   return meta;
 }
 
 // False when the meta section is not what write() makes for `vertexCount` vertices and `indexCount` indices.
 bool decodeMeta(std::span<const std::uint8_t> bytes, std::uint64_t vertexCount, std::uint64_t indexCount,
-                std::vector<Mesh>& meshes, std::vector<std::string>& warnings) {
-  constexpr std::size_t kPrimitiveBytes = 5 * 4 + 6 * 4;
+                std::vector<Mesh>& meshes, std::vector<std::string>& warnings, SceneMeshlets& meshlets) {
+  constexpr std::size_t kPrimitiveBytes = 7 * 4 + 6 * 4;
   Reader reader(bytes);
   std::uint32_t meshCount = 0;
   if (!reader.read(meshCount) || meshCount > reader.remaining() / 8) return false;
@@ -136,6 +161,7 @@ bool decodeMeta(std::span<const std::uint8_t> bytes, std::uint64_t vertexCount, 
                 reader.read(primitive.vertexOffset) && reader.read(primitive.vertexCount) && reader.read(material);
       for (int axis = 0; axis < 3; ++axis) ok = ok && reader.read(primitive.bounds.minimum[axis]);
       for (int axis = 0; axis < 3; ++axis) ok = ok && reader.read(primitive.bounds.maximum[axis]);
+      ok = ok && reader.read(primitive.firstMeshlet) && reader.read(primitive.meshletCount);
       if (!ok || material < -1) return false;
       primitive.material = material;
       if (std::uint64_t{primitive.firstIndex} + primitive.indexCount > indexCount ||
@@ -150,7 +176,12 @@ bool decodeMeta(std::span<const std::uint8_t> bytes, std::uint64_t vertexCount, 
   for (std::string& warning : warnings) {
     if (!reader.readString(warning)) return false;
   }
-  return reader.remaining() == 0;
+  // Each count is checked against the bytes left before anything is allocated.
+  if (!reader.readArray(meshlets.meshlets) || !reader.readArray(meshlets.vertices) ||
+      !reader.readArray(meshlets.triangles) || !reader.readArray(meshlets.triangleMeshlets)) {
+    return false;
+  }
+  return reader.remaining() == 0 && validateMeshlets(meshes, indexCount, meshlets, nullptr);
 }
 
 }  // namespace
@@ -253,20 +284,23 @@ GeometryCacheLookup GeometryCache::read(const GeometryCacheKey& key, CachedGeome
       contentChecksum) {
     return corrupt("content checksum mismatch");
   }
-  if (!decodeMeta(meta, vertexCount, indexCount, read.meshes, read.warnings)) return corrupt("malformed meshes");
+  if (!decodeMeta(meta, vertexCount, indexCount, read.meshes, read.warnings, read.meshlets)) {
+    return corrupt("malformed meshes or meshlets");
+  }
   geometry = std::move(read);
   return GeometryCacheLookup::Hit;
 }
 
 bool GeometryCache::write(const GeometryCacheKey& key, std::span<const Vertex> vertices,
                           std::span<const std::uint32_t> indices, std::span<const Mesh> meshes,
-                          std::span<const std::string> warnings, std::string* problem) const {
+                          std::span<const std::string> warnings, const SceneMeshlets& meshlets,
+                          std::string* problem) const {
   auto fail = [problem](std::string why) {
     if (problem != nullptr) *problem = std::move(why);
     return false;
   };
   const std::vector<std::uint8_t> storedKey = key.encoded();
-  const std::vector<std::uint8_t> meta = encodeMeta(meshes, warnings);
+  const std::vector<std::uint8_t> meta = encodeMeta(meshes, warnings, meshlets);
   if (storedKey.size() > kMaximumKeyBytes || meta.size() > kMaximumMetaBytes || vertices.size() > kMaximumElements ||
       indices.size() > kMaximumElements) {
     return fail("too large to cache");

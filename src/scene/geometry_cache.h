@@ -30,8 +30,10 @@
 namespace salamander::scene {
 
 // Bumped whenever the entry layout or what loadMeshes makes of a given file can change (normal or tangent
-// generation, strip/fan conversion, attribute conversion): entries of another version are stale.
-inline constexpr std::uint32_t kGeometryCacheFormatVersion = 1;
+// generation, strip/fan conversion, attribute conversion, meshlet building): entries of another version are
+// stale.
+// 2: meshlets (scene/meshlets.h) per primitive.
+inline constexpr std::uint32_t kGeometryCacheFormatVersion = 2;
 
 struct GeometrySource {
   std::string path;             // absolute, normalised
@@ -54,12 +56,14 @@ std::optional<GeometryCacheKey> geometryCacheKeyForFiles(const std::filesystem::
 
 enum class GeometryCacheLookup { Hit, Miss, Stale, Corrupt };
 
-// What an entry holds: the CpuScene fields loadMeshes fills, and its warnings (without the file prefix).
+// What an entry holds: the CpuScene fields loadMeshes fills, the meshlets built from them (consistent with
+// them: validateMeshlets, else the entry is corrupt), and its warnings (without the file prefix).
 struct CachedGeometry {
   std::vector<Vertex> vertices;
   std::vector<std::uint32_t> indices;
   std::vector<Mesh> meshes;
   std::vector<std::string> warnings;
+  SceneMeshlets meshlets;
 };
 
 class GeometryCache {
@@ -79,7 +83,8 @@ class GeometryCache {
   // Stores the geometry under `key`, replacing any entry; false with `problem` set when it cannot be
   // written. Callers skip keys that have not settled.
   bool write(const GeometryCacheKey& key, std::span<const Vertex> vertices, std::span<const std::uint32_t> indices,
-             std::span<const Mesh> meshes, std::span<const std::string> warnings, std::string* problem = nullptr) const;
+             std::span<const Mesh> meshes, std::span<const std::string> warnings, const SceneMeshlets& meshlets,
+             std::string* problem = nullptr) const;
 
  private:
   std::filesystem::path directory_;

@@ -105,7 +105,7 @@ std::optional<std::vector<std::filesystem::path>> externalBufferFiles(const tiny
   return files;
 }
 
-// Fills scene.meshes, vertices and indices from the geometry cache (Hit) or by loadMeshes, storing the
+// Fills scene.meshes, vertices, indices and meshlets from the geometry cache (Hit) or by loadMeshes, storing the
 // result for the next load. Cache problems only ever cost the cache: they never fail the load.
 Status loadOrCacheMeshes(const tinygltf::Model& model, const gltf::JsonPrepass& prepass, CpuScene& scene,
                          gltf::Warnings& warnings, const std::optional<GeometryCache>& cache,
@@ -130,6 +130,7 @@ Status loadOrCacheMeshes(const tinygltf::Model& model, const gltf::JsonPrepass& 
       scene.vertices = std::move(cached.vertices);
       scene.indices = std::move(cached.indices);
       scene.meshes = std::move(cached.meshes);
+      scene.meshlets = std::move(cached.meshlets);
       for (const std::string& warning : cached.warnings) warnings.add(warning);
       return success();
     }
@@ -141,6 +142,7 @@ Status loadOrCacheMeshes(const tinygltf::Model& model, const gltf::JsonPrepass& 
   }
   const std::size_t warningsBefore = scene.warnings.size();
   SALAMANDER_TRY(gltf::loadMeshes(model, prepass, scene, warnings));
+  buildMeshlets(scene);
   if (key && key->settled) {
     // The messages without the "<file>: " prefix Warnings::add gives them, so a hit can add them again.
     const std::string prefix = warnings.file() + ": ";
@@ -150,7 +152,7 @@ Status loadOrCacheMeshes(const tinygltf::Model& model, const gltf::JsonPrepass& 
       messages.push_back(line.rfind(prefix, 0) == 0 ? line.substr(prefix.size()) : line);
     }
     std::string problem;
-    if (!cache->write(*key, scene.vertices, scene.indices, scene.meshes, messages, &problem)) {
+    if (!cache->write(*key, scene.vertices, scene.indices, scene.meshes, messages, scene.meshlets, &problem)) {
       log::warn("geometry cache: {}", problem);
     }
   }

@@ -251,6 +251,18 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
   gpuScene.materials = std::move(materialBuffer).value();
   SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.materials, 0, bytesOf(materialData)));
 
+  // --- meshlet ids, one per triangle (at least one entry: a buffer is never empty).
+  std::vector<std::uint32_t> meshletIds = cpu.meshlets.triangleMeshlets;
+  if (meshletIds.size() != cpu.indices.size() / 3) meshletIds.assign(cpu.indices.size() / 3, 0u);
+  if (meshletIds.empty()) meshletIds.push_back(0u);
+  auto meshletBuffer = gpu::Buffer::create(context, {.size = meshletIds.size() * sizeof(std::uint32_t),
+                                                     .usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                     .category = gpu::MemoryCategory::Geometry,
+                                                     .name = cpu.name + " meshlet ids"});
+  if (!meshletBuffer) return meshletBuffer.error();
+  gpuScene.meshletIds = std::move(meshletBuffer).value();
+  SALAMANDER_TRY(uploader.uploadBuffer(gpuScene.meshletIds, 0, bytesOf(meshletIds)));
+
   // Compute too: the visibility path's material resolve samples the same sets (passes/visibility).
   const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   gpuScene.materialTable = gpu::DescriptorTable(

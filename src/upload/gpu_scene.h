@@ -79,6 +79,9 @@ class GpuScene {
   gpu::Buffer vertices;
   gpu::Buffer indices;   // also a storage buffer: the visibility path's resolve fetches triangles from it
   gpu::Buffer materials;  // MaterialData[]
+  // uint per triangle of `indices`: its meshlet (scene::SceneMeshlets::triangleMeshlets; zeros for a scene
+  // without meshlets), read by --view meshlets.
+  gpu::Buffer meshletIds;
   std::vector<gpu::Image> textures;
   std::vector<gpu::UniqueSampler> samplers;  // [0] is the default sampler
   gpu::DescriptorTable materialTable;          // set layout "material textures"

@@ -67,11 +67,18 @@ CachedGeometry sampleGeometry() {
   Primitive second{.firstIndex = 6, .indexCount = 3, .vertexOffset = 4, .vertexCount = 3, .material = -1};
   geometry.meshes = {{"first", {first, second}}, {"", {}}};
   geometry.warnings = {"mesh 1 '' primitive 0: mode POINTS is not drawn (only triangles are); primitive skipped"};
+  CpuScene scene;  // the meshlets as the loader builds them
+  scene.vertices = geometry.vertices;
+  scene.indices = geometry.indices;
+  scene.meshes = geometry.meshes;
+  buildMeshlets(scene);
+  geometry.meshes = scene.meshes;
+  geometry.meshlets = scene.meshlets;
   return geometry;
 }
 
 bool write(const GeometryCache& cache, const GeometryCacheKey& key, const CachedGeometry& geometry) {
-  return cache.write(key, geometry.vertices, geometry.indices, geometry.meshes, geometry.warnings);
+  return cache.write(key, geometry.vertices, geometry.indices, geometry.meshes, geometry.warnings, geometry.meshlets);
 }
 
 void expectSame(const CachedGeometry& a, const CachedGeometry& b) {
@@ -93,8 +100,17 @@ void expectSame(const CachedGeometry& a, const CachedGeometry& b) {
       EXPECT_EQ(p.material, q.material);
       EXPECT_EQ(p.bounds.minimum, q.bounds.minimum);
       EXPECT_EQ(p.bounds.maximum, q.bounds.maximum);
+      EXPECT_EQ(p.firstMeshlet, q.firstMeshlet);
+      EXPECT_EQ(p.meshletCount, q.meshletCount);
     }
   }
+  ASSERT_EQ(a.meshlets.meshlets.size(), b.meshlets.meshlets.size());
+  EXPECT_EQ(std::memcmp(a.meshlets.meshlets.data(), b.meshlets.meshlets.data(),
+                        a.meshlets.meshlets.size() * sizeof(Meshlet)),
+            0);
+  EXPECT_EQ(a.meshlets.vertices, b.meshlets.vertices);
+  EXPECT_EQ(a.meshlets.triangles, b.meshlets.triangles);
+  EXPECT_EQ(a.meshlets.triangleMeshlets, b.meshlets.triangleMeshlets);
 }
 
 TEST(GeometryCache, RoundTripIsBitExact) {
@@ -105,6 +121,33 @@ TEST(GeometryCache, RoundTripIsBitExact) {
   std::string problem;
   ASSERT_EQ(cache.read(keyFor(1), read, &problem), GeometryCacheLookup::Hit) << problem;
   expectSame(read, original);
+  EXPECT_EQ(read.meshlets.meshlets.size(), 2u) << "one meshlet per primitive of the sample";
+  EXPECT_EQ(read.meshlets.triangleMeshlets, (std::vector<std::uint32_t>{0, 0, 1}));
+}
+
+// Meshlets that disagree with the meshes (checksums intact: write() stores what it is given) are a corrupt
+// entry, as is a meshlet count no triangle count allows; neither is a crash nor a large allocation.
+TEST(GeometryCache, InconsistentMeshletsAreCorrupt) {
+  const GeometryCache cache(scratchDirectory() / "geometry");
+  CachedGeometry read;
+  std::string problem;
+  CachedGeometry outOfRange = sampleGeometry();
+  outOfRange.meshlets.triangleMeshlets[2] = 7;  // no meshlet 7
+  ASSERT_TRUE(write(cache, keyFor(1), outOfRange));
+  EXPECT_EQ(cache.read(keyFor(1), read, &problem), GeometryCacheLookup::Corrupt);
+  EXPECT_NE(problem.find("meshlets"), std::string::npos) << problem;
+  CachedGeometry wrongPrimitive = sampleGeometry();
+  wrongPrimitive.meshlets.triangleMeshlets[0] = 1;  // the second primitive's meshlet
+  ASSERT_TRUE(write(cache, keyFor(1), wrongPrimitive));
+  EXPECT_EQ(cache.read(keyFor(1), read), GeometryCacheLookup::Corrupt);
+  CachedGeometry tooMany = sampleGeometry();
+  tooMany.meshes[0].primitives[1].meshletCount = 5;
+  ASSERT_TRUE(write(cache, keyFor(1), tooMany));
+  EXPECT_EQ(cache.read(keyFor(1), read), GeometryCacheLookup::Corrupt);
+  EXPECT_TRUE(read.vertices.empty());
+  // The sound entry reads again once rewritten.
+  ASSERT_TRUE(write(cache, keyFor(1), sampleGeometry()));
+  EXPECT_EQ(cache.read(keyFor(1), read), GeometryCacheLookup::Hit);
 }
 
 TEST(GeometryCache, MissAndAChangedSourceIsStale) {

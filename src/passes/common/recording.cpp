@@ -75,6 +75,7 @@ void drawScene(VkCommandBuffer commandBuffer, VkPipelineLayout layout, const upl
         .materialIndex = draw->material,
         .cascadeIndex = cascadeIndex,
         .drawIndex = draw->drawIndex,
+        .firstTriangle = draw->firstIndex / 3,
     };
     vkCmdPushConstants(commandBuffer, layout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT, 0,

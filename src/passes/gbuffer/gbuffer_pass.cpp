@@ -3,6 +3,7 @@
 #include "passes/common/material_pipeline.h"
 #include "passes/common/recording.h"
 #include "shared/bindings.h"
+#include "shared/frame_types.h"
 
 namespace salamander::passes {
 
@@ -10,20 +11,28 @@ Result<GBufferPass> GBufferPass::create(gpu::GpuContext& context, const SharedLa
   GBufferPass pass;
   pass.layout_ = gpu::createPipelineLayout(context, {layouts.frame, layouts.material}, sizeof(shared::DrawPushConstants),
                                            "gbuffer layout");
-  auto pipeline = gpu::createGraphicsPipeline(
-      context, {.name = "gbuffer",
-                .vertexShader = "scene.vert",
-                .fragmentShader = "gbuffer.frag",
-                .layout = pass.layout_.get(),
-                .colorFormats = {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8_UNORM,
-                                 VK_FORMAT_B10G11R11_UFLOAT_PACK32},
-                .depthFormat = VK_FORMAT_D32_SFLOAT,
-                .depthTest = true,
-                .depthWrite = false,
-                .depthCompare = VK_COMPARE_OP_EQUAL,
-                .specialization = materialSpecialization(context)});
+  auto pipelineFor = [&](const char* name, const char* fragmentShader) {
+    return gpu::createGraphicsPipeline(
+        context, {.name = name,
+                  .vertexShader = "scene.vert",
+                  .fragmentShader = fragmentShader,
+                  .layout = pass.layout_.get(),
+                  .colorFormats = {VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8_UNORM,
+                                   VK_FORMAT_B10G11R11_UFLOAT_PACK32},
+                  .depthFormat = VK_FORMAT_D32_SFLOAT,
+                  .depthTest = true,
+                  .depthWrite = false,
+                  .depthCompare = VK_COMPARE_OP_EQUAL,
+                  .specialization = materialSpecialization(context)});
+  };
+  auto pipeline = pipelineFor("gbuffer", "gbuffer.frag");
   if (!pipeline) return pipeline.error();
   pass.pipeline_ = std::move(pipeline).value();
+  if (context.capabilities().fragmentPrimitiveId) {
+    auto meshlets = pipelineFor("gbuffer meshlets", "gbuffer_meshlets.frag");
+    if (!meshlets) return meshlets.error();
+    pass.meshletPipeline_ = std::move(meshlets).value();
+  }
   return pass;
 }
 
@@ -41,7 +50,9 @@ void GBufferPass::addTo(frame::RenderGraph& graph, const FrameTargets& targets, 
                                  {{targets.albedo.view, black}, {targets.normal.view, black},
                                   {targets.parameters.view, black}, {targets.emissive.view, black}},
                                  DepthAttachment{.view = targets.depth.view, .readOnly = true});
-                  vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+                  const bool meshlets = frame.uniforms->debugView == shared::kViewMeshlets && meshletPipeline_;
+                  vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                                    meshlets ? meshletPipeline_.get() : pipeline_.get());
                   vkCmdBindDescriptorSets(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), shared::kFrameSet,
                                           1, &frame.frameSet, 0, nullptr);
                   drawScene(commandBuffer, layout_.get(), *frame.scene, frame.opaqueDraws, MaterialBinding::Textures);

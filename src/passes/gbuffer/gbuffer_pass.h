@@ -1,5 +1,6 @@
 // G-buffer pass: albedo(+occlusion) / normal / roughness-metallic / emissive targets, depth read-only with
-// an EQUAL test against the prepass (no overdraw shading, no depth writes).
+// an EQUAL test against the prepass (no overdraw shading, no depth writes). With --view meshlets the albedo is
+// each triangle's meshlet colour instead (gbuffer_meshlets.frag).
 #pragma once
 
 #include "core/result.h"
@@ -18,6 +19,9 @@ class GBufferPass {
  private:
   gpu::UniquePipelineLayout layout_;
   gpu::UniquePipeline pipeline_;
+  // gbuffer_meshlets.frag for --view meshlets; null where fragments cannot read gl_PrimitiveID (the view then
+  // shows the albedo).
+  gpu::UniquePipeline meshletPipeline_;
 };
 
 }  // namespace salamander::passes

@@ -10,6 +10,7 @@
 // exactly as gbuffer.frag does. The alpha mask was applied by the visibility pass.
 #define SALAMANDER_NO_DERIVATIVES
 #include "lib/gbuffer_surface.glsl"
+#include "lib/meshlet_view.glsl"
 #include "lib/transforms.glsl"
 #include "visibility_set.glsl"
 
@@ -96,6 +97,7 @@ void main() {
   vec4 color = mat3x4(v0.color, v1.color, v2.color) * b;
   vec4 baseColor = materialBaseColor(material, surface.coordinates, color);
   GBufferTexel texel = surfaceTexel(material, surface, baseColor);
+  if (frame.debugView == kViewMeshlets) texel.albedo.rgb = meshletColor(first / 3u);  // as gbuffer_meshlets.frag
   // The albedo target is R8G8B8A8_SRGB, written through its RGBA8_UNORM view.
   imageStore(albedoImage, pixel, vec4(srgbEncode(texel.albedo.rgb), texel.albedo.a));
   imageStore(normalImage, pixel, texel.normal);
