@@ -17,8 +17,9 @@ namespace salamander::renderer {
 
 class RenderTargets {
  public:
+  // `ambientOcclusionStorage`: the ambient occlusion target is also a storage image (the pass can run).
   static Result<RenderTargets> create(gpu::GpuContext& context, VkExtent2D extent, std::uint32_t shadowResolution,
-                                      bool visibilityBuffer);
+                                      bool visibilityBuffer, bool ambientOcclusionStorage);
 
   // Imports every target into `graph` (layout UNDEFINED: discarded) and fills `targets` (not the output).
   // With `keepShadowMap` the shadow map keeps its layout and contents (cached cascades: ShadowCache).
@@ -41,6 +42,9 @@ class RenderTargets {
   VkExtent2D extent_{};
   gpu::Image depth_, albedo_, normal_, parameters_, emissive_, hdr_, shadowMap_;
   gpu::Image visibility_;  // empty without the visibility path
+  // R8_UNORM; the lighting samples it every frame (reads it only with AO on), so it keeps its layout and
+  // contents from frame to frame; the renderer clears it to 1 once after creation.
+  gpu::Image ambientOcclusion_;
   std::vector<gpu::UniqueImageView> cascadeViews_;
   std::vector<frame::AccessState> lastStates_;  // in targetList() order
 };
