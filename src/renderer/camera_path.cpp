@@ -43,10 +43,15 @@ CameraState flythroughCamera(const CameraState& base, const scene::Bounds& bound
   if (!alongNave) {
     glm::vec3 offset = base.eye - center;
     if (glm::length(glm::vec2(offset.x, offset.z)) < 1e-3f) offset += glm::vec3(0.0f, 0.0f, std::max(box.radius(), 1.0f));
-    const float angle = phase * kTurn;
-    camera.eye = center + glm::vec3(offset.x * std::cos(angle) - offset.z * std::sin(angle), offset.y,
-                                    offset.x * std::sin(angle) + offset.z * std::cos(angle));
-    camera.target = center;
+    // Twice round per period, looking at the point of the circle a quarter turn ahead: looking at the centre
+    // would leave the far cascades, which sit around it, almost still.
+    const float angle = 2.0f * phase * kTurn;
+    auto onCircle = [&](float at) {
+      return glm::vec3(offset.x * std::cos(at) - offset.z * std::sin(at), 0.0f,
+                       offset.x * std::sin(at) + offset.z * std::cos(at));
+    };
+    camera.eye = center + onCircle(angle) + glm::vec3(0.0f, offset.y, 0.0f);
+    camera.target = center + onCircle(angle + 0.25f * kTurn);
     return camera;
   }
   const glm::vec3 extent = box.maximum - box.minimum;

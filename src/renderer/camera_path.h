@@ -8,9 +8,10 @@
 //               path camera (a scene camera named BenchCamera, or --camera, as the Sponza benches use) the
 //               camera flies along the scene bounds' longest horizontal axis, at the camera's height, through
 //               the centre line of the other axis, from 10% in from one end to 10% in from the other and back,
-//               looking along the way it moves; otherwise an orbit around the bounds' centre. Either way
-//               one round trip takes kFlythroughPeriodFrames frames (independent of --frames, so the pace and
-//               with it the cascades' changes do not depend on how long the run is).
+//               looking along the way it moves, one round trip in kFlythroughPeriodFrames frames; otherwise
+//               an orbit around the bounds' centre at the camera's distance and height, looking at the point of
+//               the circle a quarter turn ahead (at the centre's height), twice round in that period. The
+//               pace does not depend on --frames, so neither do the cascades' changes.
 #pragma once
 
 #include <cstdint>
@@ -32,8 +33,8 @@ bool parseCameraPath(const std::string& name, CameraPath& path);
 CameraState swayCamera(const CameraState& base, bool orbit, std::uint32_t frame, std::uint32_t frames);
 
 // The flythrough's camera at `frame`. `alongNave`: the path-camera flight through `bounds` at base.eye.y;
-// otherwise an orbit around bounds.center() at the distance and height of base.eye from it. Lens (fov,
-// near, far) from `base`.
+// otherwise the orbit around bounds.center() at the horizontal distance and height of base.eye from it.
+// Lens (fov, near, far) from `base`.
 CameraState flythroughCamera(const CameraState& base, const scene::Bounds& bounds, bool alongNave, std::uint32_t frame);
 
 }  // namespace salamander::renderer

@@ -27,7 +27,8 @@ void buildPrimitive(const CpuScene& scene, Primitive& primitive, SceneMeshlets& 
   primitive.firstMeshlet = static_cast<std::uint32_t>(out.meshlets.size());
   primitive.meshletCount = 0;
   const std::size_t indexCount = primitive.indexCount - primitive.indexCount % 3;
-  if (indexCount == 0 || primitive.vertexCount == 0) return;
+  // (Every producer starts primitives on a triangle boundary; one that did not would have no meshlets.)
+  if (indexCount == 0 || primitive.vertexCount == 0 || primitive.firstIndex % 3 != 0) return;
   const std::uint32_t* indices = scene.indices.data() + primitive.firstIndex;
   const float* positions = &scene.vertices[primitive.vertexOffset].position.x;
 
@@ -148,6 +149,9 @@ bool validateMeshlets(const std::vector<Mesh>& meshes, std::size_t indexCount, c
         }
       }
       const std::size_t firstTriangle = primitive.firstIndex / 3;
+      if (firstTriangle + primitive.indexCount / 3 > meshlets.triangleMeshlets.size()) {
+        return fail("a primitive's triangles are out of range");
+      }
       for (std::size_t triangle = 0; triangle < primitive.indexCount / 3; ++triangle) {
         const std::uint32_t id = meshlets.triangleMeshlets[firstTriangle + triangle];
         if (primitive.meshletCount != 0 && (id < primitive.firstMeshlet || id >= end)) {

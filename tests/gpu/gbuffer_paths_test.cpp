@@ -1,7 +1,7 @@
 // The two G-buffer paths (raster: depth prepass + gbuffer.frag; visibility: ids rasterized, materials
 // resolved in compute, passes/visibility) render the same images on lavapipe, validation on: the final
 // tone-mapped 8-bit output and every G-buffer debug view differ by less than one code value (1/255) on
-// average per channel. The scenes cover what the resolve rebuilds by hand: base colour / normal /
+// average per channel (the meshlet view included: both paths find each triangle's meshlet). The scenes cover what the resolve rebuilds by hand: base colour / normal /
 // occlusion / emissive textures and tangent frames (DamagedHelmet), alpha-masked cut-offs
 // (AlphaBlendModeTest), mirrored instances (NormalTangentMirrorTest), and many materials with triangles
 // crossing the near plane (a Sponza interior: the floor runs under the camera).
@@ -58,7 +58,7 @@ class GBufferPathsTest : public GpuTest {
     }
     const std::uint32_t views[] = {shared::kViewFinal,     shared::kViewAlbedo,   shared::kViewNormal,
                                    shared::kViewRoughness, shared::kViewMetallic, shared::kViewAmbientOcclusion,
-                                   shared::kViewEmissive};
+                                   shared::kViewEmissive,  shared::kViewMeshlets};
     for (std::uint32_t view : views) {
       SCOPED_TRACE(name + ", view " + std::to_string(view));
       renderer::RenderSettings settings;

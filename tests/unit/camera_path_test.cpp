@@ -65,15 +65,20 @@ TEST(CameraPath, FlythroughFollowsTheLongestHorizontalAxis) {
   EXPECT_NEAR(alongZ.eye.z, -18.0f, 1e-5f);
   EXPECT_NEAR(alongZ.eye.x, 0.0f, 1e-5f);
 
-  // The orbit keeps its distance and height from the centre and looks at it.
+  // The orbit keeps its distance and height from the centre and looks at the circle a quarter turn ahead.
   base.eye = glm::vec3(30.0f, 5.0f, 1.0f);
-  const glm::vec3 center = box.center();
+  const glm::vec3 center = box.center();  // (10, 4, 1): the eye starts 20 m out along +x
   for (std::uint32_t frame : {0u, 5u, 40u}) {
     const CameraState orbit = flythroughCamera(base, box, false, frame);
     EXPECT_NEAR(glm::length(orbit.eye - center), glm::length(base.eye - center), 1e-3f);
     EXPECT_NEAR(orbit.eye.y, 5.0f, 1e-5f);
-    EXPECT_EQ(orbit.target, center);
+    EXPECT_NEAR(glm::length(orbit.target - center), 20.0f, 1e-3f);
+    EXPECT_NEAR(glm::dot(orbit.target - center, glm::vec3(orbit.eye.x - center.x, 0.0f, orbit.eye.z - center.z)), 0.0f,
+                1e-2f);
   }
+  const CameraState quarterTurn = flythroughCamera(base, box, false, kFlythroughPeriodFrames / 8);
+  EXPECT_NEAR(quarterTurn.eye.x, 10.0f, 1e-3f);
+  EXPECT_NEAR(quarterTurn.eye.z, 21.0f, 1e-3f);
 }
 
 // The renderer's cascade inputs (renderer.cpp) with the shadow cache on.
