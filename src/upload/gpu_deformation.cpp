@@ -60,7 +60,8 @@ Result<DeformationPlan> planDeformation(const scene::CpuScene& scene, const scen
           .weightOffset = weightOffset < 0 ? 0u : static_cast<std::uint32_t>(weightOffset),
           .previousOffset = static_cast<std::uint32_t>(output - firstOutputVertex),
           .flags = primitive.flatNormals ? shared::kDeformFlatNormals : 0u,
-          .padding = 0,
+          .jointCount = skinned ? static_cast<std::uint32_t>(scene.skins[static_cast<std::size_t>(instance.skin)].joints.size())
+                                : 0u,
       });
       plan.maxJobVertices = std::max(plan.maxJobVertices, primitive.vertexCount);
       output += primitive.vertexCount;

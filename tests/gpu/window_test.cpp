@@ -364,6 +364,7 @@ TEST(WindowKeyBindingsTest, NumberKeysTabAndTCycleViewsAndToneMappers) {
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   EXPECT_EQ(settings.debugView, shared::kViewLightCount);
+  settings.debugView = shared::kViewSheenRoughness;
   ui::applyKey(GLFW_KEY_TAB, 0, settings);
   EXPECT_EQ(settings.debugView, shared::kViewScreenSpaceAmbientOcclusion);
   ui::applyKey(GLFW_KEY_TAB, 0, settings);

@@ -20,6 +20,19 @@ layout(set = 0, binding = kSkinningWeightsBinding, scalar) readonly buffer Weigh
 layout(set = 0, binding = kSkinningPreviousBinding, scalar) buffer Previous { vec4 previousPositions[]; };
 layout(push_constant, scalar) uniform Push { SkinningPushConstants push; };
 
+// The job's joint matrices ([0, count)) and normal matrices ([kSkinningSharedJoints, ...)) when its skin fits:
+// every vertex reads four of each, so a group reads them from here instead of from the buffer 64 times over.
+shared mat4 sharedJoints[2 * kSkinningSharedJoints];
+bool jointsShared = false;
+
+mat4 jointMatrix(DeformJob job, uint joint) {
+  return jointsShared ? sharedJoints[joint] : jointMatrices[job.jointOffset + joint];
+}
+mat4 jointNormalMatrix(DeformJob job, uint joint) {
+  return jointsShared ? sharedJoints[kSkinningSharedJoints + joint]
+                      : jointMatrices[push.jointMatrixCount + job.jointOffset + joint];
+}
+
 vec3 normalizedOrZero(vec3 value) {
   float length2 = dot(value, value);
   return length2 > 0.0 ? value * inversesqrt(length2) : value;
@@ -56,9 +69,8 @@ Posed pose(DeformJob job, uint vertex) {
       for (int k = 0; k < 4; ++k) {
         float weight = influence.weights[k];
         if (weight == 0.0) continue;
-        uint joint = job.jointOffset + joints[k];
-        skin += weight * jointMatrices[joint];
-        normalSkin += weight * jointMatrices[push.jointMatrixCount + joint];
+        skin += weight * jointMatrix(job, joints[k]);
+        normalSkin += weight * jointNormalMatrix(job, joints[k]);
       }
     }
     posed.position = (skin * vec4(posed.position, 1.0)).xyz;
@@ -72,6 +84,15 @@ void main() {
   uint jobIndex = push.jobBase + gl_WorkGroupID.y;
   if (jobIndex >= push.jobCount) return;
   DeformJob job = jobs[jobIndex];
+  // The whole group (one job) takes this branch alike, so the barrier is in uniform control flow.
+  if (job.jointCount > 0u && job.jointCount <= kSkinningSharedJoints) {
+    for (uint joint = gl_LocalInvocationIndex; joint < job.jointCount; joint += gl_WorkGroupSize.x) {
+      sharedJoints[joint] = jointMatrices[job.jointOffset + joint];
+      sharedJoints[kSkinningSharedJoints + joint] = jointMatrices[push.jointMatrixCount + job.jointOffset + joint];
+    }
+    barrier();
+    jointsShared = true;
+  }
   uint vertex = gl_GlobalInvocationID.x;
   if (vertex >= job.vertexCount) return;
 
