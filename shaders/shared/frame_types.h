@@ -34,6 +34,8 @@ SHARED_CONST(uint, kViewSheenRoughness, 17u);
 // The screen-space ambient occlusion alone (passes/ambient_occlusion); kViewAmbientOcclusion shows the
 // occlusion the lighting applies: the material's times the screen-space one.
 SHARED_CONST(uint, kViewScreenSpaceAmbientOcclusion, 18u);
+// A colour per meshlet (scene/meshlets.h), written into the G-buffer's albedo by both G-buffer paths.
+SHARED_CONST(uint, kViewMeshlets, 19u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);
