@@ -15,7 +15,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(unit_tests PRIVATE salamander_scene salamander_gpu salamander_render meshoptimizer::meshoptimizer
   GTest::gtest_main PkgConfig::SPNG PkgConfig::TURBOJPEG PkgConfig::WEBP ZLIB::ZLIB)
 target_compile_definitions(unit_tests PRIVATE SALAMANDER_SHARED_DIR="${SALAMANDER_SHARED_DIR}"
-  SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  SALAMANDER_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 # Each build folder's tests write their scratch files under its own test-tmp/ (gtest's TempDir() reads
 # TEST_TMPDIR), so two checkouts testing at once on one machine never share a file in /tmp.
 set(SALAMANDER_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp/)

@@ -620,7 +620,7 @@ TEST(CommandLine, AntiAliasingOptions) {
 TEST(CommandLine, AnimationOptions) {
   SKIP_WITHOUT_SALAMANDER();
   const fs::path directory = scratchDirectory();
-  const std::string scene = (fs::path(__FILE__).parent_path().parent_path() / "fuzz" / "corpus" / "gltf" /
+  const std::string scene = (fs::path(SALAMANDER_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "gltf" /
                              "animated_linear.gltf").string();
   const ProcessRun outOfRange = runSalamander(fastRender({scene, "--animation", "3"}, directory / "out.png"));
   expectCleanFailure(outOfRange, "animated_linear.gltf");
@@ -641,7 +641,7 @@ TEST(CommandLine, AnimationOptions) {
 TEST(CommandLine, SkinnedSceneStatistics) {
   SKIP_WITHOUT_SALAMANDER();
   const fs::path directory = scratchDirectory();
-  const std::string scene = (fs::path(__FILE__).parent_path().parent_path() / "fuzz" / "corpus" / "gltf" /
+  const std::string scene = (fs::path(SALAMANDER_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "gltf" /
                              "skinned_instanced.glb").string();
   // Three frames: the first frames' timestamps are read back by the later ones.
   std::vector<std::string> arguments = fastRender({scene, "--time", "0.5", "--stats", (directory / "stats.json").string()},
@@ -666,7 +666,7 @@ TEST(CommandLine, SkinnedSceneStatistics) {
 
 // --- the fuzzers' committed inputs, replayed through the same harness the fuzz targets run.
 TEST(FuzzRegressions, ReplayCommittedInputs) {
-  const fs::path fuzzDirectory = fs::path(__FILE__).parent_path().parent_path() / "fuzz";
+  const fs::path fuzzDirectory = fs::path(SALAMANDER_SOURCE_DIR) / "tests" / "fuzz";
   ASSERT_TRUE(fs::is_directory(fuzzDirectory / "corpus")) << fuzzDirectory;
   const fs::path directory = scratchDirectory();
   std::size_t replayed = 0;
