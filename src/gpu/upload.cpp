@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 #include "core/check.h"
 
@@ -218,6 +219,16 @@ UniqueSampler createSampler(GpuContext& context, const SamplerDescription& descr
   VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler));
   context.setName(sampler, VK_OBJECT_TYPE_SAMPLER, description.name);
   return UniqueSampler(context, sampler, vkDestroySampler);
+}
+
+UniqueSampler createTexelSampler(GpuContext& context, std::string name) {
+  return createSampler(context, {.magFilter = VK_FILTER_NEAREST,
+                                 .minFilter = VK_FILTER_NEAREST,
+                                 .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                 .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                 .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                 .maxLod = 0.0f,
+                                 .name = std::move(name)});
 }
 
 }  // namespace salamander::gpu

@@ -76,6 +76,8 @@ struct SamplerDescription {
   std::string name;
 };
 UniqueSampler createSampler(GpuContext& context, const SamplerDescription& description);
+// Nearest, clamp-to-edge, level 0 only: reads a render target texel for texel (G-buffer, depth, ids).
+UniqueSampler createTexelSampler(GpuContext& context, std::string name);
 
 std::uint32_t mipCountFor(VkExtent2D extent);
 

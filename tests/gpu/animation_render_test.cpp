@@ -25,29 +25,7 @@ namespace {
 constexpr VkExtent2D kExtent = kAnimatedExtent;
 const char* const kInterpolationTest = "animation/InterpolationTest/glTF-Binary/InterpolationTest.glb";
 
-class AnimationRenderTest : public GpuTest {
- protected:
-  void TearDown() override {
-    renders_.clear();
-    environment_.reset();
-    GpuTest::TearDown();
-  }
-
-  const passes::Environment& environment() {
-    if (!environment_) {
-      auto baked = passes::bakeEnvironment(context(), testSky(), fastEnvironmentSettings());
-      EXPECT_TRUE(baked.ok()) << (baked.ok() ? "" : baked.error().message);
-      environment_ = std::make_unique<passes::Environment>(std::move(baked).value());
-    }
-    return *environment_;
-  }
-
-  // A new AnimatedRender, kept alive until the test ends.
-  AnimatedRender& newRender() { return *renders_.emplace_back(std::make_unique<AnimatedRender>()); }
-
-  std::unique_ptr<passes::Environment> environment_;
-  std::vector<std::unique_ptr<AnimatedRender>> renders_;
-};
+class AnimationRenderTest : public AnimatedSceneTest {};
 
 Result<scene::CpuScene> loadAsset(const std::string& relative) {
   return scene::loadGltf(assetPath(relative), {.useTextureCache = false, .useGeometryCache = false});

@@ -85,26 +85,7 @@ scene::Animation holdRotation(std::uint32_t node, const glm::quat& rotation) {
   return animation;
 }
 
-class SkinningRenderTest : public GpuTest {
- protected:
-  void TearDown() override {
-    renders_.clear();
-    environment_.reset();
-    GpuTest::TearDown();
-  }
-  const passes::Environment& environment() {
-    if (!environment_) {
-      auto baked = passes::bakeEnvironment(context(), testSky(), fastEnvironmentSettings());
-      EXPECT_TRUE(baked.ok()) << (baked.ok() ? "" : baked.error().message);
-      environment_ = std::make_unique<passes::Environment>(std::move(baked).value());
-    }
-    return *environment_;
-  }
-  AnimatedRender& newRender() { return *renders_.emplace_back(std::make_unique<AnimatedRender>()); }
-
-  std::unique_ptr<passes::Environment> environment_;
-  std::vector<std::unique_ptr<AnimatedRender>> renders_;
-};
+class SkinningRenderTest : public AnimatedSceneTest {};
 
 TEST_F(SkinningRenderTest, AJointRotatedNinetyDegreesCarriesTheVerticesItMovesThroughThatRotation) {
   SKIP_WITHOUT_ASSET(assetPath(kRiggedSimple));

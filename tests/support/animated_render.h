@@ -10,9 +10,12 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "output/headless_session.h"
 #include "scene/scene_animation.h"
+#include "support/gpu_test_support.h"
+#include "support/render_helpers.h"
 #include "upload/gpu_scene.h"
 
 namespace salamander::test {
@@ -52,6 +55,33 @@ inline void prepare(gpu::GpuContext& context, scene::CpuScene cpu, const std::st
   ASSERT_TRUE(session.ok()) << session.error().message;
   render.session = std::move(session).value();
 }
+
+// A GPU test fixture for animated scenes: one baked test environment, and AnimatedRenders that live until
+// the test ends (released before the device, in TearDown).
+class AnimatedSceneTest : public GpuTest {
+ protected:
+  void TearDown() override {
+    renders_.clear();
+    environment_.reset();
+    GpuTest::TearDown();
+  }
+
+  const passes::Environment& environment() {
+    if (!environment_) {
+      auto baked = passes::bakeEnvironment(context(), testSky(), fastEnvironmentSettings());
+      EXPECT_TRUE(baked.ok()) << (baked.ok() ? "" : baked.error().message);
+      environment_ = std::make_unique<passes::Environment>(std::move(baked).value());
+    }
+    return *environment_;
+  }
+
+  // A new AnimatedRender, kept alive until the test ends.
+  AnimatedRender& newRender() { return *renders_.emplace_back(std::make_unique<AnimatedRender>()); }
+
+ private:
+  std::unique_ptr<passes::Environment> environment_;
+  std::vector<std::unique_ptr<AnimatedRender>> renders_;
+};
 
 inline bool sameBytes(const output::ReadbackImage& a, const output::ReadbackImage& b) {
   return a.rgba8 == b.rgba8 && a.rgbaFloat == b.rgbaFloat;

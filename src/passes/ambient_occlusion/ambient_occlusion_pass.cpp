@@ -17,13 +17,7 @@ Result<AmbientOcclusionPass> AmbientOcclusionPass::create(gpu::GpuContext& conte
   if (!supported(context)) return makeError("the device cannot write R8_UNORM storage images");
   AmbientOcclusionPass pass;
   pass.context_ = &context;
-  pass.sampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_NEAREST,
-                                               .minFilter = VK_FILTER_NEAREST,
-                                               .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                               .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                               .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                               .maxLod = 0.0f,
-                                               .name = "ambient occlusion sampler"});
+  pass.sampler_ = gpu::createTexelSampler(context, "ambient occlusion sampler");
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   pass.table_ = gpu::DescriptorTable(
       context,

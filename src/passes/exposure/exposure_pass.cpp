@@ -9,13 +9,7 @@ namespace salamander::passes {
 
 Result<ExposurePass> ExposurePass::create(gpu::GpuContext& context) {
   ExposurePass pass;
-  pass.sampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_NEAREST,
-                                               .minFilter = VK_FILTER_NEAREST,
-                                               .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                               .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                               .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                               .maxLod = 0.0f,
-                                               .name = "exposure sampler"});
+  pass.sampler_ = gpu::createTexelSampler(context, "exposure sampler");
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
   pass.table_ = gpu::DescriptorTable(context,
                                      {{shared::kExposureHdrBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, compute},

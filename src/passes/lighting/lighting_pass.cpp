@@ -20,13 +20,7 @@ std::vector<gpu::BindingSlot> gbufferSlots() {
 
 Result<LightingPass> LightingPass::create(gpu::GpuContext& context, const SharedLayouts& layouts) {
   LightingPass pass;
-  pass.sampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_NEAREST,
-                                               .minFilter = VK_FILTER_NEAREST,
-                                               .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                               .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                               .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                               .maxLod = 0.0f,
-                                               .name = "gbuffer sampler"});
+  pass.sampler_ = gpu::createTexelSampler(context, "gbuffer sampler");
   pass.gbufferTable_ = gpu::DescriptorTable(context, gbufferSlots(), 1, "lighting gbuffer");
   pass.layout_ = gpu::createPipelineLayout(context, {layouts.frame, pass.gbufferTable_.layout(), layouts.environment}, 0,
                                            "lighting layout");

@@ -115,13 +115,7 @@ Result<VisibilityPass> VisibilityPass::create(gpu::GpuContext& context, const Sh
                                          {shared::kEmissiveStorageBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, compute}},
                                         1, "visibility");
 
-  pass.idSampler_ = gpu::createSampler(context, {.magFilter = VK_FILTER_NEAREST,
-                                                 .minFilter = VK_FILTER_NEAREST,
-                                                 .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                                 .addressU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                                 .addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                                 .maxLod = 0.0f,
-                                                 .name = "visibility id sampler"});
+  pass.idSampler_ = gpu::createTexelSampler(context, "visibility id sampler");
 
   // Raster: the depth prepass's layout, plus the id output.
   pass.rasterLayout_ = gpu::createPipelineLayout(context, {layouts.frame, layouts.material},
