@@ -77,7 +77,7 @@ class Reader {
     std::uint32_t count = 0;
     if (!read(count) || count > remaining() / sizeof(T)) return false;
     values.resize(count);
-    std::memcpy(values.data(), bytes_.data() + offset_, count * sizeof(T));
+    if (count > 0) std::memcpy(values.data(), bytes_.data() + offset_, count * sizeof(T));
     offset_ += count * sizeof(T);
     return true;
   }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 
 #include <fmt/format.h>
 #include <meshoptimizer.h>
@@ -13,6 +14,41 @@ namespace salamander::scene {
 namespace {
 
 constexpr float kConeWeight = 0.25f;  // meshopt's suggestion for meshlets that will be cone-culled
+// meshopt_computeMeshletBounds squares cross products of edge vectors in float: with every coordinate
+// within +-1e9 those stay finite (192 * (1e9)^4 < FLT_MAX); beyond it, its triangle normals turn to NaN and
+// its internal assertion fires. Primitives that reach further get conservativeBounds instead.
+constexpr float kMeshoptCoordinateLimit = 1.0e9f;
+
+bool withinMeshoptLimit(const CpuScene& scene, const Primitive& primitive) {
+  for (std::uint32_t vertex = 0; vertex < primitive.vertexCount; ++vertex) {
+    const glm::vec3& position = scene.vertices[primitive.vertexOffset + vertex].position;
+    if (!(glm::abs(position.x) <= kMeshoptCoordinateLimit && glm::abs(position.y) <= kMeshoptCoordinateLimit &&
+          glm::abs(position.z) <= kMeshoptCoordinateLimit)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// A sphere around the meshlet's vertices (box centre, half the box diagonal computed in double) and a normal
+// cone that never culls.
+meshopt_Bounds conservativeBounds(const CpuScene& scene, const Primitive& primitive, const std::uint32_t* local,
+                                  std::size_t vertexCount) {
+  glm::dvec3 low(std::numeric_limits<double>::max());
+  glm::dvec3 high(std::numeric_limits<double>::lowest());
+  for (std::size_t vertex = 0; vertex < vertexCount; ++vertex) {
+    const glm::dvec3 position(scene.vertices[primitive.vertexOffset + local[vertex]].position);
+    low = glm::min(low, position);
+    high = glm::max(high, position);
+  }
+  meshopt_Bounds bounds{};
+  const glm::dvec3 center = (low + high) * 0.5;
+  for (int axis = 0; axis < 3; ++axis) bounds.center[axis] = static_cast<float>(center[axis]);
+  bounds.radius = static_cast<float>(glm::length(high - low) * 0.5);
+  bounds.cone_axis[2] = 1.0f;
+  bounds.cone_cutoff = 1.0f;
+  return bounds;
+}
 
 using TriangleKey = std::array<std::uint32_t, 3>;  // a triangle's corners, sorted
 
@@ -53,12 +89,15 @@ void buildPrimitive(const CpuScene& scene, Primitive& primitive, SceneMeshlets& 
   std::fill_n(out.triangleMeshlets.begin() + static_cast<std::ptrdiff_t>(firstTriangle), triangleCount,
               primitive.firstMeshlet);
 
+  const bool meshoptBounds = withinMeshoptLimit(scene, primitive);
   for (std::size_t index = 0; index < count; ++index) {
     const meshopt_Meshlet& source = built[index];
     const std::uint32_t* local = vertices.data() + source.vertex_offset;
     const std::uint8_t* corners = triangles.data() + source.triangle_offset;
-    const meshopt_Bounds bounds = meshopt_computeMeshletBounds(local, corners, source.triangle_count, positions,
-                                                               primitive.vertexCount, sizeof(Vertex));
+    const meshopt_Bounds bounds =
+        meshoptBounds ? meshopt_computeMeshletBounds(local, corners, source.triangle_count, positions,
+                                                     primitive.vertexCount, sizeof(Vertex))
+                      : conservativeBounds(scene, primitive, local, source.vertex_count);
     const auto meshletIndex = static_cast<std::uint32_t>(out.meshlets.size());
     out.meshlets.push_back({.vertexOffset = static_cast<std::uint32_t>(out.vertices.size()),
                             .triangleOffset = static_cast<std::uint32_t>(out.triangles.size()),
