@@ -46,7 +46,7 @@ if supports_aa taa; then
 fi
 measure bin sponza-4k-all-on-fxaa "${sponza[@]}" --size 3840x2160 --frames 200 --aa fxaa --ao on --exposure auto --bloom 0.04
 if [ -f .gpu/assets/TransmissionTest.glb ]; then
-  measure bin transmission-16-4k stress:.gpu/assets/TransmissionTest.glb:16 --size 3840x2160 --frames 200
+  measure bin transmission-4-4k stress:.gpu/assets/TransmissionTest.glb:4 --size 3840x2160 --frames 200
 fi
 # The accumulate pass: a still, 16 jittered frames.
 .gpu/bin/salamander .gpu/assets/sponza_cd.glb --camera "$draco_camera" --lights 1024 --headless --size 3840x2160 \
