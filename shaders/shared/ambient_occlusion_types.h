@@ -7,20 +7,21 @@
 
 SHARED_BEGIN
 
-// GTAO: slices (screen-space directions) per pixel, and depth samples on each side of a slice. The slice
-// rotation and the step offsets vary over a 4x4 pixel pattern, so the denoise's 4x4 window (aligned with
-// the pattern: every offset once) sees 16x the slices.
+// GTAO runs at half resolution: one evaluation a 2x2 block of pixels, at the block's top-left pixel
+// (pixel 2q for raw texel q). Slices (screen-space directions) per evaluation, and depth samples on each
+// side of a slice. The slice rotation and the step offsets vary over a 4x4 pattern of raw texels, so the
+// denoise's 4x4 window of raw texels (every offset once) sees 16x the slices.
 SHARED_CONST(uint, kAmbientOcclusionSlices, 2u);
 SHARED_CONST(uint, kAmbientOcclusionSteps, 4u);
-// The raw (per-pixel) visibility is stored times this: a pixel's slices alone reach up to pi/2 on an open
-// surface (only their average over directions is the hemisphere's 1), and the r8 target must not clip them.
-SHARED_CONST(float, kAmbientOcclusionRawScale, 0.5f);
+// The raw target (R16G16_SFLOAT, half resolution): r = one evaluation's visibility (its slices alone reach up
+// to pi/2 on an open surface; only their average over directions is the hemisphere's 1), g = the view
+// distance of the pixel it was evaluated at (0 on the background), which the denoise weighs neighbours by.
 
 // Set 1 of both shaders (set 0 is the frame: camera matrices and viewport).
 SHARED_CONST(uint, kAmbientOcclusionDepthBinding, 0u);   // depth, reverse Z (sampled)
 SHARED_CONST(uint, kAmbientOcclusionNormalBinding, 1u);  // the G-buffer normal (sampled)
 SHARED_CONST(uint, kAmbientOcclusionSourceBinding, 2u);  // denoise: the raw visibility (sampled)
-SHARED_CONST(uint, kAmbientOcclusionTargetBinding, 3u);  // r8 storage: raw (GTAO) or final (denoise)
+SHARED_CONST(uint, kAmbientOcclusionTargetBinding, 3u);  // storage: raw rg16f (GTAO) or final r8 (denoise)
 
 struct AmbientOcclusionPushConstants {
   float radius;          // world-space search radius (metres)

@@ -6,15 +6,23 @@
 
 namespace salamander::passes {
 
-bool AmbientOcclusionPass::supported(gpu::GpuContext& context) {
+namespace {
+
+bool storageAndSampled(gpu::GpuContext& context, VkFormat format) {
   VkFormatProperties properties{};
-  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kFormat, &properties);
+  vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
   const VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
   return (properties.optimalTilingFeatures & needed) == needed;
 }
 
+}  // namespace
+
+bool AmbientOcclusionPass::supported(gpu::GpuContext& context) {
+  return storageAndSampled(context, kFormat) && storageAndSampled(context, kRawFormat);
+}
+
 Result<AmbientOcclusionPass> AmbientOcclusionPass::create(gpu::GpuContext& context, const SharedLayouts& layouts) {
-  if (!supported(context)) return makeError("the device cannot write R8_UNORM storage images");
+  if (!supported(context)) return makeError("the device cannot write R8_UNORM or R16G16_SFLOAT storage images");
   AmbientOcclusionPass pass;
   pass.context_ = &context;
   pass.sampler_ = gpu::createTexelSampler(context, "ambient occlusion sampler");
@@ -39,8 +47,8 @@ Result<AmbientOcclusionPass> AmbientOcclusionPass::create(gpu::GpuContext& conte
 
 Status AmbientOcclusionPass::bindTargets(const FrameTargets& targets) {
   raw_ = {};
-  auto raw = gpu::Image::create(*context_, {.format = kFormat,
-                                            .extent = targets.extent,
+  auto raw = gpu::Image::create(*context_, {.format = kRawFormat,
+                                            .extent = rawExtent(targets.extent),
                                             .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT,
                                             .category = gpu::MemoryCategory::RenderTargets,
                                             .name = "ambient occlusion raw"});
@@ -76,12 +84,13 @@ void AmbientOcclusionPass::addTo(frame::RenderGraph& graph, const FrameTargets& 
   initial.layout = VK_IMAGE_LAYOUT_UNDEFINED;  // fully rewritten every frame
   rawHandle_ = graph.importImage({.name = raw_.name(), .image = raw_.handle(), .range = raw_.fullRange(), .initial = initial});
   const VkExtent2D extent = targets.extent;
+  const VkExtent2D raw = rawExtent(extent);
   graph.addPass("ambient occlusion",
                 {{targets.depth.handle, frame::Use::SampledDepthCompute},
                  {targets.normal.handle, frame::Use::SampledCompute},
                  {rawHandle_, frame::Use::StorageWriteCompute}},
-                {}, [this, &frame, extent](VkCommandBuffer commandBuffer) {
-                  dispatch(commandBuffer, gtao_.get(), gtaoSet_, frame, extent);
+                {}, [this, &frame, raw](VkCommandBuffer commandBuffer) {
+                  dispatch(commandBuffer, gtao_.get(), gtaoSet_, frame, raw);
                 });
   graph.addPass("ambient occlusion denoise",
                 {{targets.depth.handle, frame::Use::SampledDepthCompute},

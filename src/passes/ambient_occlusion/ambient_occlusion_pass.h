@@ -1,8 +1,10 @@
 // Screen-space ambient occlusion: GTAO (gtao.comp: horizon search in kAmbientOcclusionSlices screen-space
-// slices a pixel and the closed-form cosine-weighted horizon integral against the projected normal) at
-// full resolution from the reverse-Z depth and the G-buffer normal, then a depth-aware 4x4 denoise
-// (ao_denoise.comp) into FrameTargets::ambientOcclusion (R8_UNORM, 1 = unoccluded). Both G-buffer paths
-// write the same depth and normal, so the visibility and raster paths feed it the same inputs.
+// slices and the closed-form cosine-weighted horizon integral against the projected normal) at half
+// resolution (one evaluation a 2x2 pixel block, from the full-resolution reverse-Z depth and G-buffer
+// normal) into a raw R16G16_SFLOAT target (visibility, view distance), then a depth-aware 4x4 denoise and
+// upsample (ao_denoise.comp) into FrameTargets::ambientOcclusion (R8_UNORM, 1 = unoccluded) at full
+// resolution. Both G-buffer paths write the same depth and normal, so the visibility and raster paths feed
+// it the same inputs.
 //
 // The lighting (both paths: lib/gbuffer_read.glsl) multiplies the result into the material's occlusion
 // (glTF occlusion texture), which scales only the image-based (indirect) light: sun and punctual lights
@@ -31,9 +33,13 @@ struct AmbientOcclusionSettings {
 
 class AmbientOcclusionPass {
  public:
-  // The format of FrameTargets::ambientOcclusion and the raw target; both are storage images.
+  // The format of FrameTargets::ambientOcclusion, and of the raw target (shared/ambient_occlusion_types.h);
+  // both are storage images.
   static constexpr VkFormat kFormat = VK_FORMAT_R8_UNORM;
-  // Whether the device can write kFormat as a storage image (the pass cannot run otherwise).
+  static constexpr VkFormat kRawFormat = VK_FORMAT_R16G16_SFLOAT;
+  // The raw target's extent: one texel a 2x2 block of `extent`'s pixels.
+  static constexpr VkExtent2D rawExtent(VkExtent2D extent) { return {(extent.width + 1) / 2, (extent.height + 1) / 2}; }
+  // Whether the device can write kFormat and kRawFormat as storage images (the pass cannot run otherwise).
   static bool supported(gpu::GpuContext& context);
   // Fails where supported() is false.
   static Result<AmbientOcclusionPass> create(gpu::GpuContext& context, const SharedLayouts& layouts);
@@ -56,7 +62,7 @@ class AmbientOcclusionPass {
   gpu::UniquePipelineLayout layout_;
   gpu::UniquePipeline gtao_, denoise_;
   gpu::GpuContext* context_ = nullptr;
-  gpu::Image raw_;  // GTAO's undenoised visibility, kFormat at the target extent
+  gpu::Image raw_;  // GTAO's undenoised visibility and view distance, kRawFormat at rawExtent(target extent)
   frame::AccessState rawState_;
   frame::ImageHandle rawHandle_;
   VkDescriptorSet gtaoSet_ = VK_NULL_HANDLE;

@@ -1,15 +1,16 @@
 #version 460
 // Ground-truth ambient occlusion (Jimenez et al. 2016, "Practical Real-Time Strategies for Accurate
-// Indirect Occlusion"; the structure follows Intel's XeGTAO): for each pixel, kAmbientOcclusionSlices
+// Indirect Occlusion"; the structure follows Intel's XeGTAO), at half resolution: one invocation a raw
+// texel q evaluates full-resolution pixel 2q (its 2x2 block's top-left) with kAmbientOcclusionSlices
 // slices (planes through the view vector along a screen direction) rotated by the 4x4 pattern; in each,
 // the highest horizon on both sides is searched within the world radius (kAmbientOcclusionSteps depth
 // samples a side on the slice's screen line, bilinear depth from one gather each, squared spacing, a linear falloff over the outer 61.5% of the radius that lowers a far
 // sample towards the tangent plane), then the cosine-weighted visibility between the two horizons is
 // integrated in closed form against the normal projected into the slice, weighted by the projected
 // normal's length (the paper's equation 10). Unoccluded, the result is 1; an average over slice
-// directions converges to the cosine-weighted visibility of the hemisphere. Writes the raw visibility
-// times kAmbientOcclusionRawScale (r8; one pixel's slices alone may exceed 1), 1 on the background;
-// ao_denoise.comp filters it.
+// directions converges to the cosine-weighted visibility of the hemisphere. Writes (raw visibility, view
+// distance) to the half-resolution target ((1, 0) on the background); ao_denoise.comp filters and
+// upsamples it.
 #extension GL_EXT_scalar_block_layout : require
 #include "lib/frame.glsl"
 #include "lib/packing.glsl"
@@ -20,19 +21,20 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 1, binding = kAmbientOcclusionDepthBinding) uniform sampler2D depthTexture;
 layout(set = 1, binding = kAmbientOcclusionNormalBinding) uniform sampler2D normalTexture;
-layout(set = 1, binding = kAmbientOcclusionTargetBinding, r8) uniform writeonly image2D rawVisibility;
+layout(set = 1, binding = kAmbientOcclusionTargetBinding, rg16f) uniform writeonly image2D rawVisibility;
 layout(push_constant, scalar) uniform Push { AmbientOcclusionPushConstants push; };
 
 const float kPi = 3.14159265358979;
 const float kHalfPi = 1.57079632679490;
 
 void main() {
-  ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+  ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+  if (any(greaterThanEqual(texel, imageSize(rawVisibility)))) return;
+  ivec2 pixel = 2 * texel;
   ivec2 size = ivec2(frame.viewport.xy);
-  if (any(greaterThanEqual(pixel, size))) return;
   float depth = texelFetch(depthTexture, pixel, 0).r;
   if (depth <= 0.0) {
-    imageStore(rawVisibility, pixel, vec4(kAmbientOcclusionRawScale));
+    imageStore(rawVisibility, texel, vec4(1.0, 0.0, 0.0, 0.0));
     return;
   }
   vec3 position = viewPosition(vec2(pixel) + 0.5, depth);
@@ -42,14 +44,14 @@ void main() {
   // The radius in pixels at this depth; under a pixel there is nothing to search.
   float radiusPixels = push.radius * frame.projection[0][0] * 0.5 * frame.viewport.x / -position.z;
   if (radiusPixels < 1.0) {
-    imageStore(rawVisibility, pixel, vec4(kAmbientOcclusionRawScale));
+    imageStore(rawVisibility, texel, vec4(1.0, -position.z, 0.0, 0.0));
     return;
   }
   float falloffRange = 0.615 * push.radius;
   float falloffMultiplier = -1.0 / falloffRange;
   float falloffAdd = (push.radius - falloffRange) / falloffRange + 1.0;
 
-  uint pattern = patternIndex(pixel);
+  uint pattern = patternIndex(texel);
   float sliceOffset = (float(pattern) + 0.5) / 16.0;
   float stepOffset = fract(float(pattern) * 0.6180339887 + 0.3);
 
@@ -111,7 +113,7 @@ void main() {
     visibility += projectedLength * (arc0 + arc1);
   }
   visibility /= float(kAmbientOcclusionSlices);
-  // One pixel's few slices are not the hemisphere: an unoccluded plane's slices give up to pi/2 each,
-  // averaging to 1 only over directions (the denoise's window). Stored at half scale so nothing clips.
-  imageStore(rawVisibility, pixel, vec4(clamp(visibility * kAmbientOcclusionRawScale, 0.0, 1.0)));
+  // One evaluation's few slices are not the hemisphere: an unoccluded plane's slices give up to pi/2 each,
+  // averaging to 1 only over directions (the denoise's window).
+  imageStore(rawVisibility, texel, vec4(max(visibility, 0.0), -position.z, 0.0, 0.0));
 }
