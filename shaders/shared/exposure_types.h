@@ -16,6 +16,7 @@ SHARED_CONST(float, kExposureLog2Range, 32.0f);
 // average is exact within a bin, not only to the bin's width (1/8 EV). 64 * 8.3M pixels (4K) fits 32 bits.
 SHARED_CONST(float, kExposureFractionScale, 64.0f);
 SHARED_CONST(uint, kExposureHistogramGroupSize, 16u);  // 16x16 threads a workgroup
+SHARED_CONST(uint, kExposurePixelsPerThread, 2u);      // each thread bins a 2x2 pixel block
 
 // Set 0 of both shaders.
 SHARED_CONST(uint, kExposureHdrBinding, 0u);        // histogram: the HDR image (sampled)

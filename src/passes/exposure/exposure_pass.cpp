@@ -100,7 +100,7 @@ void ExposurePass::addTo(frame::RenderGraph& graph, const TargetImage& hdr, VkEx
                 {{histogramHandle_, frame::Use::StorageBufferReadWriteCompute}},
                 [this, bind, extent](VkCommandBuffer commandBuffer) {
                   bind(commandBuffer, histogramPipeline_.get());
-                  const std::uint32_t group = shared::kExposureHistogramGroupSize;
+                  const std::uint32_t group = shared::kExposureHistogramGroupSize * shared::kExposurePixelsPerThread;
                   vkCmdDispatch(commandBuffer, (extent.width + group - 1) / group, (extent.height + group - 1) / group, 1);
                 });
   graph.addPass("exposure adapt", {},
