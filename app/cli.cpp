@@ -84,7 +84,7 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
   std::string lighting = "compute";
   std::string gbuffer = "visibility";
   std::string shadowCache = "on";
-  std::string antiAliasing = "none";
+  std::string antiAliasing = "taa";
   std::string ambientOcclusion = "off";
   std::string exposure = "0";
 
@@ -92,7 +92,8 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     command.add_option("scene", options.scenePath, "glTF 2.0 scene (.gltf or .glb); none: the built-in default scene");
     command.add_option("--env", options.environmentPath, "equirectangular Radiance .hdr environment; none: a procedural sky");
     command.add_option("--size", size, "output size WxH (default 1280x720)");
-    command.add_option("--frames", options.frames, "frames to render (headless default 4; bench default 200)");
+    command.add_option("--frames", options.frames,
+                       "frames to render (headless default 4, 32 with --aa taa so that it converges; bench default 200)");
     command.add_option("--camera", options.camera,
                        "camera: a scene camera's NAME or INDEX, or \"eye=x,y,z;target=x,y,z;fov=deg[;near=n;far=f]\"");
     command.add_option("--lights", options.extraLights, "add N point lights placed deterministically (seeded)");
@@ -114,8 +115,9 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
                        "bloom strength 0..1: hdr = mix(hdr, bloom, STRENGTH); 0 turns it off (default 0 headless and "
                        "bench, 0.04 in the window)");
     command.add_option("--aa", antiAliasing,
-                       "post-process anti-aliasing: none or fxaa (FXAA 3.11 on the HDR image, edges in tone-mapped "
-                       "luma); default none for now: TAA will become the default");
+                       "anti-aliasing: taa (temporal: Halton(2,3) jitter over 16 frames, history reprojected by "
+                       "motion vectors and clipped in YCoCg), fxaa (FXAA 3.11 on the HDR image) or none; default taa, "
+                       "none with --sample-viewer or --supersample");
     command.add_option("--ao", ambientOcclusion,
                        "screen-space ambient occlusion (GTAO) of the indirect light: on or off (default on in the "
                        "window, off headless, bench and with --sample-viewer)");
@@ -227,18 +229,26 @@ std::optional<Options> parseOptions(int argc, char** argv, int& exitCode) {
     return fail("--bloom: expected a strength from 0 to 1");
   }
   if (!renderer::parseAntiAliasing(antiAliasing, options.settings.antiAliasing)) {
-    return fail("--aa " + antiAliasing + ": expected none or fxaa");
+    return fail("--aa " + antiAliasing + ": expected taa, fxaa or none");
   }
+  const bool antiAliasingGiven = app.count("--aa") > 0 || (bench->parsed() && bench->count("--aa") > 0);
   if (app.count("--supersample") > 0) {
     if (options.supersample < 1 || options.supersample > 4096) return fail("--supersample: expected 1..4096 frames");
     if (!options.headless) return fail("--supersample renders headless stills: add --headless");
     if (app.count("--frames") > 0) return fail("--supersample N renders N frames: drop --frames");
     if (options.overlay || !options.capturePath.empty()) return fail("--supersample does not combine with --overlay or --capture");
+    // Supersampling jitters every frame itself; TAA would replace that jitter.
+    if (antiAliasingGiven && options.settings.antiAliasing == renderer::AntiAliasing::Taa) {
+      return fail("--supersample accumulates its own jittered frames: drop --aa taa");
+    }
+    if (!antiAliasingGiven) options.settings.antiAliasing = renderer::AntiAliasing::None;
   }
   if (options.sampleViewer) {
     if (options.sun) return fail("--sample-viewer turns the sun off: drop --sun " + sun);
     if (options.settings.bloomStrength > 0.0f) return fail("--sample-viewer has no bloom: drop --bloom");
     if (ambientOcclusion == "on") return fail("--sample-viewer has no ambient occlusion: drop --ao on");
+    // The viewer has no anti-aliasing beyond its canvas: none unless --aa is given.
+    if (!antiAliasingGiven) options.settings.antiAliasing = renderer::AntiAliasing::None;
     options.sunOff = true;
     options.settings.gammaOutput = true;
     options.settings.sampleViewerBackground = true;

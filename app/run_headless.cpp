@@ -75,7 +75,13 @@ int runHeadless(gpu::GpuContext& context, const Options& options) {
     log::error("{}", prepared.error().message);
     return 1;
   }
-  const std::uint32_t frames = options.supersample ? options.supersample : options.frames ? options.frames : 4;
+  // Without --frames: 4 frames, or renderer::kTaaStillFrames (32) with TAA so that its history converges.
+  const std::uint32_t defaultFrames =
+      prepared->settings.antiAliasing == renderer::AntiAliasing::Taa && prepared->settings.debugView == shared::kViewFinal
+          ? renderer::kTaaStillFrames
+          : 4u;
+  const std::uint32_t frames =
+      options.supersample ? options.supersample : options.frames ? options.frames : defaultFrames;
   // --supersample: N jittered frames accumulated (cli.cpp rules out --overlay and --capture with it);
   // --overlay and --capture (app/window/headless_frames.h); plain HeadlessSession::render() otherwise.
   auto rendered = options.supersample

@@ -36,6 +36,9 @@ SHARED_CONST(uint, kViewSheenRoughness, 17u);
 SHARED_CONST(uint, kViewScreenSpaceAmbientOcclusion, 18u);
 // A colour per meshlet (scene/meshlets.h), written into the G-buffer's albedo by both G-buffer paths.
 SHARED_CONST(uint, kViewMeshlets, 19u);
+// The motion vectors (passes/motion_vectors, shared/temporal_types.h): red = 0.5 + x / 16 px, green =
+// 0.5 + y / 16 px, blue 0.5; no motion is mid-grey.
+SHARED_CONST(uint, kViewMotion, 20u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);
@@ -79,8 +82,11 @@ struct FrameUniforms {
   // rasterizes and reconstructs with; the unjittered one is for what must not jitter (motion vectors, TAA).
   vec4 jitter;
   mat4 unjitteredViewProjection;
+  // The previous frame's unjittered view-projection (the motion vectors' camera motion); this frame's on
+  // the first frame and after a camera cut or a resize (no motion).
+  mat4 previousUnjitteredViewProjection;
 };
-SHARED_CHECK(FrameUniforms, 64 * 8 + 16 * 7 + 16 + 16 + 64);
+SHARED_CHECK(FrameUniforms, 64 * 8 + 16 * 7 + 16 + 16 + 64 + 64);
 SHARED_OFFSET(FrameUniforms, cascadeSplits, 512);
 SHARED_OFFSET(FrameUniforms, lightCount, 624);
 

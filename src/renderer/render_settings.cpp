@@ -5,11 +5,11 @@
 namespace salamander::renderer {
 
 namespace {
-constexpr std::array<const char*, 20> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+constexpr std::array<const char*, 21> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
                                                     "depth",  "position", "ao",     "emissive",        "shadow-cascades",
                                                     "irradiance", "light-count", "clearcoat", "clearcoat-roughness",
                                                     "clearcoat-normal", "specular", "sheen", "sheen-roughness", "ssao",
-                                                    "meshlets"};
+                                                    "meshlets", "motion"};
 constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
 
 template <std::size_t N>
@@ -76,13 +76,22 @@ glm::vec2 haltonJitter(std::uint32_t index) {
   return {radicalInverse(index + 1, 2) - 0.5f, radicalInverse(index + 1, 3) - 0.5f};
 }
 
-const char* antiAliasingName(AntiAliasing mode) { return mode == AntiAliasing::Fxaa ? "fxaa" : "none"; }
+const char* antiAliasingName(AntiAliasing mode) {
+  switch (mode) {
+    case AntiAliasing::Fxaa: return "fxaa";
+    case AntiAliasing::Taa: return "taa";
+    case AntiAliasing::None: break;
+  }
+  return "none";
+}
 
 bool parseAntiAliasing(const std::string& name, AntiAliasing& mode) {
   if (name == "none") {
     mode = AntiAliasing::None;
   } else if (name == "fxaa") {
     mode = AntiAliasing::Fxaa;
+  } else if (name == "taa") {
+    mode = AntiAliasing::Taa;
   } else {
     return false;
   }

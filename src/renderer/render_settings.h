@@ -15,8 +15,16 @@ enum class LightingPath : std::uint8_t { Fragment, Compute };
 // How the G-buffer is filled: rasterized (depth prepass + gbuffer, the seed's design) or through the
 // visibility buffer (ids rasterized, materials resolved in compute: passes/visibility).
 enum class GBufferPath : std::uint8_t { Raster, Visibility };
-// Post-process anti-aliasing on the final HDR image (passes/fxaa). TAA (issue 16) will become the default.
-enum class AntiAliasing : std::uint8_t { None, Fxaa };
+// Anti-aliasing of the final HDR image: FXAA (passes/fxaa) or temporal (passes/taa: the renderer jitters
+// the projection itself, Halton(2,3) over kTaaPhases frames, and resolves against the reprojected history).
+// RenderSettings defaults to None, so code that builds settings (tests, references) renders as before;
+// the CLI and the window default to Taa (app/cli.cpp), --sample-viewer to None.
+enum class AntiAliasing : std::uint8_t { None, Fxaa, Taa };
+// TAA's jitter cycle: frame n since the history was reset uses haltonJitter(n % kTaaPhases).
+inline constexpr std::uint32_t kTaaPhases = 16;
+// Frames a headless still renders with TAA when --frames is not given: enough to converge (tests:
+// AntiAliasingTemporalTest, >= 35 dB against 64 supersamples after 32 frames).
+inline constexpr std::uint32_t kTaaStillFrames = 32;
 
 struct SunSettings {
   bool enabled = true;
@@ -54,7 +62,8 @@ struct RenderSettings {
   // Bloom (passes/bloom): hdr = mix(hdr, bloom, strength), clamped to [0, 1]. 0 (the default, so headless
   // renders, tests and references stay as they were) adds no pass; the window starts at kWindowBloomStrength.
   float bloomStrength = 0.0f;
-  // Sub-pixel projection jitter of this frame, in pixels: the whole image moves by this offset (x right,
+  // Sub-pixel projection jitter of this frame, in pixels (ignored with antiAliasing Taa on the final view,
+  // which jitters by its own sequence): the whole image moves by this offset (x right,
   // y down). (0, 0), the default, is the unjittered image exactly. Culling and cascade fitting never jitter
   // (FrameUniforms::unjitteredViewProjection). See haltonJitter() for the sequence supersampling uses.
   glm::vec2 jitterPixels{0.0f};
@@ -82,7 +91,7 @@ struct RenderSettings {
 // The Halton(2, 3) jitter of phase `index` (0, 1, ...: the sequence's points 1, 2, ...), minus 0.5: offsets
 // in [-0.5, 0.5) pixels, so that N phases box-filter the pixel.
 glm::vec2 haltonJitter(std::uint32_t index);
-const char* antiAliasingName(AntiAliasing mode);  // "none" or "fxaa"
+const char* antiAliasingName(AntiAliasing mode);  // "none", "fxaa" or "taa"
 bool parseAntiAliasing(const std::string& name, AntiAliasing& mode);
 
 // The bloom strength the interactive window starts with unless --bloom is given.

@@ -40,6 +40,15 @@ glm::vec3 sunDirection(const SunSettings& sun) {
 
 }  // namespace
 
+bool isCameraCut(const CameraState& previous, const CameraState& current, float sceneRadius) {
+  const glm::vec3 previousForward = glm::normalize(previous.target - previous.eye);
+  const glm::vec3 currentForward = glm::normalize(current.target - current.eye);
+  const float turnDegrees = glm::degrees(std::acos(std::clamp(glm::dot(previousForward, currentForward), -1.0f, 1.0f)));
+  const float jump = glm::length(current.eye - previous.eye);
+  const float zoom = current.yfov > previous.yfov ? current.yfov / previous.yfov : previous.yfov / current.yfov;
+  return turnDegrees > kCutTurnDegrees || jump > kCutJumpFraction * std::max(sceneRadius, 1e-3f) || zoom > kCutZoom;
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create(gpu::GpuContext& context, const upload::GpuScene& scene,
                                                    const passes::Environment& environment,
                                                    const RendererOptions& options) {
@@ -154,6 +163,14 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto fxaa = passes::FxaaPass::create(context_, layouts, exposurePass_.stateBuffer());
   if (!fxaa) return fxaa.error();
   fxaaPass_ = std::move(fxaa).value();
+  if (auto motion = passes::MotionVectorsPass::create(context_, layouts, scene_); !motion) {
+    log::info("temporal anti-aliasing unavailable ({}); --aa taa renders without anti-aliasing", motion.error().message);
+  } else {
+    auto taa = passes::TaaPass::create(context_, layouts);
+    if (!taa) return taa.error();
+    motionVectorsPass_ = std::move(motion).value();
+    taaPass_ = std::move(taa).value();
+  }
   if (!context_.capabilities().visibilityBuffer) {
     log::info("visibility path unavailable: the device lacks geometryShader, storage image extended formats or "
               "storage support for a G-buffer format; the G-buffer is rasterized");
@@ -175,6 +192,11 @@ Status Renderer::resize(VkExtent2D extent) {
   bloomPass_.releaseLevels();  // reallocated for the new extent by the next frame with bloom on
   accumulatePass_.release();   // likewise by the next accumulating frame (which must restart at frame 0)
   fxaaPass_.release();
+  // History and motion targets are reallocated for the new extent by the next frame that uses them, which
+  // starts without history.
+  if (motionVectorsPass_) motionVectorsPass_->release();
+  if (taaPass_) taaPass_->release();
+  previousCameraValid_ = false;
   exposurePass_.forgetTargets();  // its set names the hdr target
   ambientOcclusionDefined_ = false;
   // Descriptor sets that name the targets are rewritten; the caller guarantees no frame is in flight.
@@ -228,13 +250,16 @@ void Renderer::setExtraLights(std::uint32_t count, std::uint32_t seed) {
   }
 }
 
-void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& settings, std::uint32_t slot) {
+void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& settings, std::uint32_t slot,
+                              bool cut) {
   const VkExtent2D extent = targets_.extent();
   const float aspect = static_cast<float>(extent.width) / static_cast<float>(extent.height);
   shared::FrameUniforms& u = uniforms_;
   u.view = camera.view();
   const glm::mat4 unjittered = camera.projection(aspect);
   u.unjitteredViewProjection = unjittered * u.view;
+  u.previousUnjitteredViewProjection = cut ? u.unjitteredViewProjection : previousUnjitteredViewProjection_;
+  previousUnjitteredViewProjection_ = u.unjitteredViewProjection;
   const glm::vec2 jitterNdc = 2.0f * settings.jitterPixels / glm::vec2(static_cast<float>(extent.width), static_cast<float>(extent.height));
   u.jitter = glm::vec4(settings.jitterPixels, jitterNdc);
   u.projection = settings.jitterPixels == glm::vec2(0.0f) ? unjittered : jitteredProjection(unjittered, jitterNdc);
@@ -327,7 +352,20 @@ void Renderer::collectDraws(const CameraState& camera) {
 void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& output, const CameraState& camera,
                           const RenderSettings& settings, std::uint32_t slot) {
   SALAMANDER_CHECK(slot < slots_.size(), "frame slot out of range");
-  updateUniforms(camera, settings, slot);
+  // Temporal anti-aliasing on the final view: the renderer jitters the projection by its own Halton(2,3)
+  // sequence, restarted with every new history. A cut (the first frame, a resize, a large camera jump,
+  // resetMotionHistory(), or TAA not running the frame before) drops the history and the camera motion.
+  const bool taa = settings.antiAliasing == AntiAliasing::Taa && settings.debugView == shared::kViewFinal && taaPass_;
+  const bool motion = (taa || settings.debugView == shared::kViewMotion) && motionVectorsPass_;
+  const float sceneRadius = scene_.bounds.valid() ? scene_.bounds.radius() : 10.0f;
+  const bool cut = !previousCameraValid_ || isCameraCut(previousCamera_, camera, sceneRadius);
+  if (taa && (cut || !taaRan_)) taaPass_->resetHistory();
+  if (motion && (cut || !motionRan_)) motionVectorsPass_->forgetHistory();
+  previousCamera_ = camera;
+  previousCameraValid_ = true;
+  RenderSettings frameSettings = settings;
+  if (taa) frameSettings.jitterPixels = haltonJitter(taaPass_->framesSinceReset() % kTaaPhases);
+  updateUniforms(camera, frameSettings, slot, cut);
   collectDraws(camera);
   passFrame_.scene = &scene_;
   passFrame_.slot = slot;
@@ -369,6 +407,10 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
     depthPrepass_.addTo(graph, frameTargets_, passFrame_);
     gbufferPass_.addTo(graph, frameTargets_, passFrame_);
   }
+  // Motion vectors from the depth either G-buffer path wrote (and the moved draws).
+  std::optional<passes::MotionVectorsPass::Targets> motionTargets;
+  motionRan_ = false;
+  if (motion) motionTargets = addMotionVectors(graph);
   // Ambient occlusion from the depth and normals either G-buffer path wrote; read by the lighting.
   ambientOcclusionRan_ = (uniforms_.flags & shared::kFlagAmbientOcclusion) != 0;
   if (ambientOcclusionRan_) {
@@ -401,6 +443,9 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
       log::warn("accumulation skipped: {}", accumulated.error().message);
     }
   }
+  if (motionTargets && settings.debugView == shared::kViewMotion) {
+    motionVectorsPass_->addView(graph, frameTargets_, passFrame_);
+  }
   // Bloom on the final HDR image only (debug views show their buffers untouched); nothing at strength 0.
   const float bloomStrength = settings.debugView == shared::kViewFinal ? settings.bloomStrength : 0.0f;
   if (Status bloom = bloomPass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent, bloomStrength); !bloom) {
@@ -427,6 +472,19 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
       log::warn("fxaa skipped: {}", antialiased.error().message);
     }
   }
+  // TAA (the final view only, so never with FXAA): after bloom and exposure, like FXAA, so that the
+  // history is exactly the tone map's input and needs no copy; bloom is smooth, so resolving after it
+  // changes nothing the resolve could fix.
+  taaRan_ = false;
+  if (taa && motionTargets) {
+    auto resolved = taaPass_->addTo(graph, frameTargets_, *motionTargets, passFrame_);
+    if (resolved) {
+      tonemapInput = *resolved;
+      taaRan_ = true;
+    } else {
+      log::warn("taa skipped: {}", resolved.error().message);
+    }
+  }
   tonemapPass_.addTo(graph, frameTargets_, passFrame_, settings.lighting == LightingPath::Compute, tonemapInput,
                      exposureState);
 }
@@ -436,14 +494,38 @@ void Renderer::finishFrame(const frame::RenderGraph& graph) {
   bloomPass_.finishFrame(graph);
   accumulatePass_.finishFrame(graph);
   fxaaPass_.finishFrame(graph);
+  if (motionVectorsPass_) motionVectorsPass_->finishFrame(graph);
+  if (taaPass_) taaPass_->finishFrame(graph);
   if (skinningPass_) skinningPass_->finishFrame(graph);
   if (ambientOcclusionRan_) ambientOcclusionPass_->finishFrame(graph);
   if (exposureRan_) exposurePass_.finishFrame(graph);
   if (gbufferPath_ == GBufferPath::Visibility) visibilityPass_->finishFrame(graph);
 }
 
+std::optional<passes::MotionVectorsPass::Targets> Renderer::addMotionVectors(frame::RenderGraph& graph) {
+  // The draws that moved themselves: a new world matrix since the last motion vectors (previousWorld is
+  // the world updateTransforms() replaced, so it only counts when the transforms changed), or posed vertices.
+  const bool transformsChanged = scene_.transformVersion() != motionTransformVersion_;
+  motionTransformVersion_ = scene_.transformVersion();
+  const upload::GpuDeformation& deformation = scene_.deformation;
+  std::vector<const upload::GpuDraw*> moved;
+  for (const upload::GpuDraw* draw : passFrame_.opaqueDraws) {
+    const bool deformed = !deformation.empty() && draw->vertexOffset >= 0 &&
+                          static_cast<std::uint32_t>(draw->vertexOffset) >= deformation.firstPosedVertex;
+    if (deformed || (transformsChanged && draw->previousWorld != draw->world)) moved.push_back(draw);
+  }
+  auto targets = motionVectorsPass_->addTo(graph, frameTargets_, passFrame_, moved);
+  if (!targets) {
+    log::warn("motion vectors skipped: {}", targets.error().message);
+    return std::nullopt;
+  }
+  motionRan_ = true;
+  return *targets;
+}
+
 VkDeviceSize Renderer::renderTargetBytes() const {
   return targets_.bytes() + bloomPass_.bytes() + accumulatePass_.bytes() + fxaaPass_.bytes() +
+         (motionVectorsPass_ ? motionVectorsPass_->bytes() : 0) + (taaPass_ ? taaPass_->bytes() : 0) +
          (visibilityPass_ ? visibilityPass_->bufferBytes() : 0) +
          (ambientOcclusionPass_ ? ambientOcclusionPass_->bytes() : 0);
 }

@@ -2,10 +2,11 @@
 // and light buffers; decides which passes run, in what order, with what inputs:
 //   shadow cascades -> depth prepass -> gbuffer -> ambient occlusion (on) -> lighting (fragment or
 //   compute) -> skybox -> forward blend -> accumulate (supersampling) -> bloom (strength > 0) ->
-//   exposure (auto) -> fxaa (--aa fxaa) -> tonemap ->
+//   exposure (auto) -> fxaa (--aa fxaa) or taa (--aa taa) -> tonemap ->
 //   (caller: readback or present)
 // or, with the visibility path (RenderSettings::gbuffer), visibility + material classification and
-// resolve (passes/visibility) in place of the depth prepass and gbuffer.
+// resolve (passes/visibility) in place of the depth prepass and gbuffer. With TAA (or --view motion) the
+// motion vectors (passes/motion_vectors) follow the G-buffer.
 // It declares passes into a RenderGraph; it records no barrier itself.
 #pragma once
 
@@ -33,6 +34,8 @@
 #include "passes/bloom/bloom_pass.h"
 #include "passes/exposure/exposure_pass.h"
 #include "passes/fxaa/fxaa_pass.h"
+#include "passes/motion_vectors/motion_vectors_pass.h"
+#include "passes/taa/taa_pass.h"
 #include "passes/tonemap/tonemap_pass.h"
 #include "passes/visibility/visibility_pass.h"
 #include "renderer/camera.h"
@@ -40,6 +43,14 @@
 #include "renderer/render_targets.h"
 
 namespace salamander::renderer {
+
+// A camera cut (TAA drops its history, the motion vectors the camera motion): between two frames the view
+// turned more than kCutTurnDegrees, the eye jumped more than kCutJumpFraction of the scene's bounding radius,
+// or the field of view changed by more than the factor kCutZoom.
+inline constexpr float kCutTurnDegrees = 30.0f;
+inline constexpr float kCutJumpFraction = 0.25f;
+inline constexpr float kCutZoom = 1.25f;
+bool isCameraCut(const CameraState& previous, const CameraState& current, float sceneRadius);
 
 struct RendererOptions {
   VkExtent2D extent{1280, 720};
@@ -78,10 +89,17 @@ class Renderer {
   [[nodiscard]] GBufferPath gbufferPath() const { return gbufferPath_; }
   // Whether a skinning pass runs each frame (the scene has skinned or morphed instances).
   [[nodiscard]] bool deforms() const { return skinningPass_.has_value(); }
-  // The next frame's previous vertex positions are its own (no motion from the frame before: a cut).
+  // The next frame is a cut: its previous vertex positions and camera are its own (no motion from the
+  // frame before) and TAA starts a new history. A large camera jump does the same by itself (isCameraCut).
   void resetMotionHistory() {
     if (skinningPass_) skinningPass_->resetHistory();
+    previousCameraValid_ = false;
   }
+  // Whether TAA can run here (R16G16_SFLOAT storage images for the motion vectors); when not, --aa taa
+  // renders without anti-aliasing (logged once at creation).
+  [[nodiscard]] bool taaAvailable() const { return taaPass_.has_value(); }
+  // Frames the TAA history holds (0: none, e.g. the last frame was a cut): the jitter phase of the next frame.
+  [[nodiscard]] std::uint32_t taaFramesSinceReset() const { return taaPass_ ? taaPass_->framesSinceReset() : 0; }
   // The shadow cascades the last buildFrame() rendered (bit i: cascade i); the others were kept.
   [[nodiscard]] std::uint32_t cascadesRendered() const { return passFrame_.cascadesToRender; }
   // Whether screen-space ambient occlusion can run here (R8_UNORM storage images); when not, the setting
@@ -94,7 +112,9 @@ class Renderer {
   Renderer(gpu::GpuContext& context, const upload::GpuScene& scene, const passes::Environment& environment)
       : context_(context), scene_(scene), environment_(environment) {}
   Status initialize(const RendererOptions& options);
-  void updateUniforms(const CameraState& camera, const RenderSettings& settings, std::uint32_t slot);
+  void updateUniforms(const CameraState& camera, const RenderSettings& settings, std::uint32_t slot, bool cut);
+  // Adds the motion vectors (and --view motion's display of them); returns them, or nullopt on failure.
+  std::optional<passes::MotionVectorsPass::Targets> addMotionVectors(frame::RenderGraph& graph);
   void collectDraws(const CameraState& camera);
 
   gpu::GpuContext& context_;
@@ -126,6 +146,15 @@ class Renderer {
   passes::AccumulatePass accumulatePass_;
   passes::BloomPass bloomPass_;
   passes::FxaaPass fxaaPass_;
+  std::optional<passes::MotionVectorsPass> motionVectorsPass_;  // with TaaPass: both or neither
+  std::optional<passes::TaaPass> taaPass_;
+  bool motionRan_ = false;  // the last buildFrame() added the motion vectors
+  bool taaRan_ = false;     // the last buildFrame() added the TAA resolve
+  std::uint64_t motionTransformVersion_ = 0;  // the scene's transformVersion() the last motion vectors saw
+  // The previous frame's camera (cut detection) and unjittered view-projection (camera motion).
+  CameraState previousCamera_;
+  glm::mat4 previousUnjitteredViewProjection_{1.0f};
+  bool previousCameraValid_ = false;
   std::optional<passes::SkinningPass> skinningPass_;  // only for a scene with skinned or morphed instances
   std::optional<passes::AmbientOcclusionPass> ambientOcclusionPass_;
   passes::ExposurePass exposurePass_;

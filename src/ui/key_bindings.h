@@ -24,7 +24,7 @@ enum class KeyAction {
   Quit,
 };
 
-inline constexpr std::uint32_t kDebugViewCount = 20;   // renderer::debugViewName(0 .. 19)
+inline constexpr std::uint32_t kDebugViewCount = 21;   // renderer::debugViewName(0 .. 20)
 inline constexpr std::uint32_t kTonemapperCount = 5;   // renderer::tonemapperName(0 .. 4)
 
 // `key` and `mods` are GLFW_KEY_* and GLFW_MOD_* values.

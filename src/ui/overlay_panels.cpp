@@ -170,6 +170,15 @@ void settingsSection(renderer::RenderSettings& settings) {
   ImGui::SetNextItemWidth(-FLT_MIN);
   ImGui::SliderFloat("##exposureEv", &settings.exposureEv, -10.0f, 10.0f, "EV %.2f");
   ImGui::SliderFloat("bloom", &settings.bloomStrength, 0.0f, 0.5f, "%.3f");  // 0: the bloom passes do not run
+  // --aa: temporal (the default), FXAA or none; TAA starts a new history when switched on.
+  int antiAliasing = static_cast<int>(settings.antiAliasing);
+  ImGui::TextUnformatted("anti-aliasing");
+  for (const renderer::AntiAliasing mode :
+       {renderer::AntiAliasing::Taa, renderer::AntiAliasing::Fxaa, renderer::AntiAliasing::None}) {
+    ImGui::SameLine();
+    ImGui::RadioButton(renderer::antiAliasingName(mode), &antiAliasing, static_cast<int>(mode));
+  }
+  settings.antiAliasing = static_cast<renderer::AntiAliasing>(antiAliasing);
   ImGui::Checkbox("AO", &settings.ambientOcclusion);  // off: the ambient occlusion passes do not run
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);

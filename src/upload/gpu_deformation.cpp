@@ -102,6 +102,7 @@ Result<GpuDeformation> uploadDeformation(gpu::GpuContext& context, gpu::Uploader
   }
 
   deformation.jobCount = static_cast<std::uint32_t>(plan.jobs.size());
+  if (!plan.jobs.empty()) deformation.firstPosedVertex = plan.jobs.front().outputVertex - plan.jobs.front().previousOffset;
   deformation.maxJobVertices = plan.maxJobVertices;
   deformation.jointMatrixCount = layout.jointMatrixCount;
   deformation.weightCount = layout.weightCount;

@@ -52,6 +52,9 @@ struct GpuDeformation {
   gpu::Buffer jobs;               // DeformJob[]
   gpu::Buffer previousPositions;  // vec4 per output vertex: where each was the frame before
   std::uint32_t jobCount = 0;
+  // The vertex buffer index of the first posed vertex: previousPositions[v - firstPosedVertex] is posed
+  // vertex v's previous position, and a draw whose vertexOffset is at or after it is deformed.
+  std::uint32_t firstPosedVertex = 0;
   std::uint32_t maxJobVertices = 0;
   std::uint32_t jointMatrixCount = 0;
   std::uint32_t weightCount = 0;
