@@ -94,7 +94,8 @@ Status MotionVectorsPass::allocate(const FrameTargets& targets) {
     auto image = gpu::Image::create(*context_, {.format = kFormat,
                                                 .extent = targets.extent,
                                                 .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                                         VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                                 .category = gpu::MemoryCategory::RenderTargets,
                                                 .name = "motion vectors " + std::to_string(index)});
     if (!image) return image.error();
@@ -136,6 +137,16 @@ Result<MotionVectorsPass::Targets> MotionVectorsPass::addTo(frame::RenderGraph& 
                                          .range = images_[index].fullRange(), .initial = initial});
   }
   ran_ = true;
+  // The previous target never written (just allocated) is in TAA's descriptor set, unused: give it a
+  // layout and contents once (zeros; previousValid is false).
+  if (lastStates_[previous].layout == VK_IMAGE_LAYOUT_UNDEFINED) {
+    graph.addPass("motion vectors clear", {{handles_[previous], frame::Use::TransferDestination}}, {},
+                  [image = images_[previous].handle()](VkCommandBuffer commandBuffer) {
+                    const VkClearColorValue zero{};
+                    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                    vkCmdClearColorImage(commandBuffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+                  });
+  }
   graph.addPass("camera motion",
                 {{targets.depth.handle, frame::Use::SampledDepthCompute},
                  {handles_[current], frame::Use::StorageWriteCompute}},

@@ -102,7 +102,7 @@ void main() {
     vec4 history = historyCatmullRom(previousUv);
     vec3 clipped = fromYCoCg(clipToBox(boxMinimum, boxMaximum, toYCoCg(max(history.rgb, vec3(0.0)))));
     float held = max(history.a, 0.0);
-    float leastWeight = mix(push.stillWeight, push.movingWeight, clamp(length(motion) * 0.5, 0.0, 1.0));
+    float leastWeight = mix(push.stillWeight, push.movingWeight, clamp(length(motion), 0.0, 1.0));
     float weight = max(1.0 / (held + 1.0), leastWeight);
     result = mix(clipped, current, weight);
     frames = min(held + 1.0, 255.0);

@@ -58,7 +58,8 @@ Status TaaPass::allocate(VkExtent2D extent) {
   for (std::uint32_t index = 0; index < 2; ++index) {
     auto image = gpu::Image::create(*context_, {.format = kHistoryFormat,
                                                 .extent = extent,
-                                                .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT,
+                                                .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                                         VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                                 .category = gpu::MemoryCategory::RenderTargets,
                                                 .name = "taa history " + std::to_string(index)});
     if (!image) return image.error();
@@ -108,6 +109,16 @@ Result<TargetImage> TaaPass::addTo(frame::RenderGraph& graph, const FrameTargets
                                          .range = history_[index].fullRange(), .initial = initial});
   }
   ran_ = true;
+  // A history image never written (just allocated) is read by the resolve's descriptor set, unused: give
+  // it a layout and contents once (zeros; a reset frame ignores them).
+  if (lastStates_[current ^ 1u].layout == VK_IMAGE_LAYOUT_UNDEFINED) {
+    graph.addPass("taa history clear", {{handles_[current ^ 1u], frame::Use::TransferDestination}}, {},
+                  [image = history_[current ^ 1u].handle()](VkCommandBuffer commandBuffer) {
+                    const VkClearColorValue zero{};
+                    const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                    vkCmdClearColorImage(commandBuffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+                  });
+  }
   const shared::TaaPushConstants push{.jitter = glm::vec2(frame.uniforms->jitter),
                                       .stillWeight = parameters.stillWeight,
                                       .movingWeight = parameters.movingWeight,

@@ -28,7 +28,7 @@ namespace salamander::passes {
 // pixel moving 2 pixels or more a frame, and the velocity difference that rejects the history.
 struct TaaParameters {
   float stillWeight = 1.0f / 16.0f;
-  float movingWeight = 1.0f / 8.0f;
+  float movingWeight = 0.25f;
   float velocityRejectionPixels = 1.0f;
 };
 
