@@ -595,7 +595,8 @@ TEST(CommandLine, GpuMemoryExhaustionExitsWithAMessage) {
 
 // --animation is checked against the file's animations; --time must be finite; --stats reports the pose.
 // Anti-aliasing options (issue 16): --supersample renders N accumulated frames headless and refuses what it
-// cannot combine with; --aa takes none or fxaa.
+// cannot combine with (--aa taa among them); --aa takes taa, fxaa or none; TAA (the default) renders
+// renderer::kTaaStillFrames frames headless without --frames and lists its passes in the statistics.
 TEST(CommandLine, AntiAliasingOptions) {
   SKIP_WITHOUT_SALAMANDER();
   const fs::path directory = scratchDirectory();
@@ -615,6 +616,19 @@ TEST(CommandLine, AntiAliasingOptions) {
   expectCleanFailure(runSalamander(with({"--supersample", "2"})), "--headless");
   expectCleanFailure(runSalamander(with({"--headless", "--supersample", "0"})), "--supersample");
   expectCleanFailure(runSalamander(with({"--headless", "--aa", "smaa"})), "--aa smaa");
+  expectCleanFailure(runSalamander(with({"--headless", "--supersample", "2", "--aa", "taa"})), "--aa taa");
+  const ProcessRun temporal = runSalamander(with({"--headless"}));
+  ASSERT_EQ(temporal.exitCode, 0) << temporal.output;
+  EXPECT_CONTAINS(temporal.output, "rendered 32 frames");
+  EXPECT_CONTAINS(temporal.output, "camera motion");
+  EXPECT_CONTAINS(temporal.output, "taa");
+  const ProcessRun viewer = runSalamander(with({"--headless", "--sample-viewer"}));
+  ASSERT_EQ(viewer.exitCode, 0) << viewer.output;
+  EXPECT_CONTAINS(viewer.output, "rendered 4 frames");  // --sample-viewer: no TAA, today's 4 frames
+  EXPECT_EQ(viewer.output.find("camera motion"), std::string::npos) << viewer.output;
+  const ProcessRun motion = runSalamander(with({"--headless", "--view", "motion", "--frames", "8"}));
+  ASSERT_EQ(motion.exitCode, 0) << motion.output;
+  EXPECT_CONTAINS(motion.output, "motion view");
 }
 
 TEST(CommandLine, AnimationOptions) {
