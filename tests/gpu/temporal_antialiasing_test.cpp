@@ -8,6 +8,9 @@
 //    of the previous view);
 //  - a translating box over a wall: the pixels it uncovered match the wall's supersampled render >= 30 dB
 //    (no trail), on both G-buffer paths; the box's motion vectors are its translation in pixels;
+//  - skinned vertices: RiggedSimple's root joint slid along the camera's right by w moves every pixel of the
+//    skin by -|w| * focal / depth along x only (depth within the model's bounds), the background not at all,
+//    and a pose held for a frame has no motion;
 //  - motion vectors, analytic: a camera translation moves a wall parallel to the image plane by
 //    translation * focal length / distance pixels, and the sky (at infinity) not at all;
 //  - both G-buffer paths and both lighting paths give the same image with TAA on (mean < 1/255);
@@ -26,8 +29,11 @@
 
 #include "renderer/camera.h"
 #include "scene/default_scene.h"
+#include "scene/gltf_loader.h"
+#include "support/animated_render.h"
 #include "support/gpu_test_support.h"
 #include "support/render_helpers.h"
+#include "support/test_paths.h"
 
 namespace salamander::test {
 namespace {
@@ -351,6 +357,76 @@ TEST_F(AntiAliasingTemporalTest, MotionVectorsOfACameraTranslationAreAnalytic) {
     }
   }
   EXPECT_EQ(largest, 0.0) << "a still camera has motion";
+}
+
+TEST_F(AntiAliasingTemporalTest, SkinnedVerticesCarryTheirMotion) {
+  const std::string relative = "animation/RiggedSimple/glTF-Binary/RiggedSimple.glb";
+  SKIP_WITHOUT_ASSET(assetPath(relative));
+  auto loaded = scene::loadGltf(assetPath(relative), {.useTextureCache = false, .useGeometryCache = false});
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  ASSERT_EQ(loaded->skins.size(), 1u);
+  const std::uint32_t root = loaded->skins[0].joints[0];
+  // The file gives the root bone as a matrix (a pure translation): as TRS, so that a channel can move it.
+  scene::Node& bone = loaded->nodes[root];
+  ASSERT_EQ(glm::mat3(bone.local), glm::mat3(1.0f));
+  bone.hasMatrix = false;
+  bone.transform = {.translation = glm::vec3(bone.local[3]), .rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f), .scale = glm::vec3(1.0f)};
+  const renderer::CameraState camera = renderer::frameBounds(loaded->bounds, glm::radians(45.0f));
+  // A slide of the root joint by `world` (3% of the bounds' radius along the camera's right) a second.
+  const glm::vec3 forward = glm::normalize(camera.target - camera.eye);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+  const float radius = loaded->bounds.radius();
+  const glm::vec3 world = right * (0.03f * radius);
+  const int parent = loaded->nodes[root].parent;
+  const glm::mat4 parentWorld = parent >= 0 ? loaded->nodes[static_cast<std::size_t>(parent)].world : glm::mat4(1.0f);
+  const glm::vec3 local = glm::inverse(glm::mat3(parentWorld)) * world;
+  scene::CpuScene sliding = *loaded;
+  const glm::vec3 rest = sliding.nodes[root].transform.translation;
+  scene::Animation slide;
+  slide.name = "slide";
+  slide.duration = 2.0f;
+  slide.samplers.push_back(scene::AnimationSampler{.interpolation = scene::Interpolation::Linear,
+                                                   .valuesPerKey = 3,
+                                                   .times = {0.0f, 2.0f},  // t = 1 is mid-way (t wraps at 2)
+                                                   .values = {rest.x, rest.y, rest.z, rest.x + 2.0f * local.x,
+                                                              rest.y + 2.0f * local.y, rest.z + 2.0f * local.z}});
+  slide.channels.push_back({.sampler = 0, .node = root, .path = scene::AnimationPath::Translation});
+  sliding.animations = {slide};
+  auto environment = passes::bakeEnvironment(context(), testSky(), fastEnvironmentSettings());
+  ASSERT_TRUE(environment.ok()) << environment.error().message;
+  AnimatedRender render;
+  ASSERT_NO_FATAL_FAILURE(prepare(context(), sliding, "all", 0.0, *environment, render, VK_FORMAT_R32G32B32A32_SFLOAT));
+  ASSERT_TRUE(render.session->renderer().deforms());
+  renderer::RenderSettings view;
+  view.debugView = shared::kViewMotion;
+  auto still = [&](std::uint32_t) { return camera; };
+  (void)render.session->render(1, still, view, [&](std::uint32_t) { render.pose(0.0); });
+  const output::ReadbackImage motion = render.session->render(1, still, view, [&](std::uint32_t) { render.pose(1.0); });
+  const output::ReadbackImage held = render.session->render(1, still, view, [&](std::uint32_t) { render.pose(1.0); });
+  saveForInspection(motion, "taa_skinned_motion");
+
+  const float focal = float(kAnimatedExtent.height) * 0.5f / std::tan(camera.yfov * 0.5f);
+  const float distance = glm::length(camera.eye - loaded->bounds.center());
+  const float fastest = -glm::length(world) * focal / (distance - radius);
+  const float slowest = -glm::length(world) * focal / (distance + radius);
+  std::size_t moving = 0, wrong = 0;
+  double largestHeld = 0.0;
+  for (std::uint32_t y = 0; y < motion.height; ++y) {
+    for (std::uint32_t x = 0; x < motion.width; ++x) {
+      const glm::vec2 value = (glm::vec2(pixelLinear(motion, x, y)) - 0.5f) * 16.0f;
+      const bool resting = std::abs(value.x) < 1e-3f && std::abs(value.y) < 1e-3f;
+      const bool slid = value.x >= fastest - 0.02f && value.x <= slowest + 0.02f && std::abs(value.y) < 0.02f;
+      if (!resting) ++moving;
+      if (!resting && !slid) ++wrong;
+      const glm::vec2 heldValue = glm::vec2(pixelLinear(held, x, y)) - 0.5f;
+      largestHeld = std::max({largestHeld, double(std::abs(heldValue.x)), double(std::abs(heldValue.y))});
+    }
+  }
+  std::printf("skinned slide: %zu moving pixels, %zu outside [%.3f, %.3f] px (x) or with y motion\n", moving, wrong,
+              fastest, slowest);
+  EXPECT_GT(moving, 200u);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(largestHeld, 0.0) << "a held pose has motion";
 }
 
 TEST_F(AntiAliasingTemporalTest, BothGBufferAndLightingPathsGiveTheSameImage) {
