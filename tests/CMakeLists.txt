@@ -42,7 +42,7 @@ if(GPU_TEST_SOURCES)
   # The device profiles of src/gpu/device_features.h on this driver: Vulkan 1.2 + extensions, and that
   # without buffer device address (what RenderDoc presents on lavapipe). Pixel tests against the stored
   # references, the physics tests and synchronization validation, each profile in its own process.
-  set(PROFILE_TESTS "ReferenceImagesTest.*:LightingPhysics*:SynchronizationValidationTest.DefaultScene*:FurnaceTest.*:GBufferPathsTest.DefaultScene:GBufferPathsTest.AlphaBlendModeTest:NegativeScaleTest.SuppliedTangents*")
+  set(PROFILE_TESTS "ReferenceImagesTest.*:LightingPhysics*:SynchronizationValidationTest.DefaultScene*:FurnaceTest.*:GBufferPathsTest.DefaultScene:GBufferPathsTest.AlphaBlendModeTest:NegativeScaleTest.SuppliedTangents*:AntiAliasingTemporalSynchronizationTest.*")
   foreach(profile vulkan12 vulkan12-no-bda)
     add_test(NAME gpu_profile_${profile} COMMAND gpu_tests --gtest_filter=${PROFILE_TESTS})
     set_tests_properties(gpu_profile_${profile} PROPERTIES LABELS "gpu;profile"

@@ -45,13 +45,14 @@ SHARED_CONST(uint, kTaaDepthBinding, 4u);           // this frame's depth, sampl
 SHARED_CONST(uint, kTaaOutputBinding, 5u);          // the resolve (next frame's history), storage
 
 struct TaaPushConstants {
-  vec2 jitter;            // this frame's jitter in pixels (FrameUniforms::jitter.xy)
   float stillWeight;        // the current frame's least weight where nothing moves (a long history)
   float movingWeight;       // ... where the motion is 2 pixels or more (less resampling blur kept)
   float velocityRejection;  // pixels: a history whose own motion differs more than this is disoccluded
   uint resetHistory;        // 1: no history (first frame, resize, camera cut): output = current
   uint padding0;
   uint padding1;
+  uint padding2;
+  uint padding3;
 };
 SHARED_CHECK(TaaPushConstants, 32);
 

@@ -63,7 +63,7 @@ struct RenderSettings {
   // renders, tests and references stay as they were) adds no pass; the window starts at kWindowBloomStrength.
   float bloomStrength = 0.0f;
   // Sub-pixel projection jitter of this frame, in pixels (ignored with antiAliasing Taa on the final view,
-  // which jitters by its own sequence): the whole image moves by this offset (x right,
+  // which jitters by its own sequence; a supersampled frame, accumulationFrame >= 0, never runs TAA): the whole image moves by this offset (x right,
   // y down). (0, 0), the default, is the unjittered image exactly. Culling and cascade fitting never jitter
   // (FrameUniforms::unjitteredViewProjection). See haltonJitter() for the sequence supersampling uses.
   glm::vec2 jitterPixels{0.0f};

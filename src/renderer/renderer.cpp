@@ -355,7 +355,9 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   // Temporal anti-aliasing on the final view: the renderer jitters the projection by its own Halton(2,3)
   // sequence, restarted with every new history. A cut (the first frame, a resize, a large camera jump,
   // resetMotionHistory(), or TAA not running the frame before) drops the history and the camera motion.
-  const bool taa = settings.antiAliasing == AntiAliasing::Taa && settings.debugView == shared::kViewFinal && taaPass_;
+  // Supersampling (accumulationFrame >= 0) jitters by its own schedule: no TAA on its frames.
+  const bool taa = settings.antiAliasing == AntiAliasing::Taa && settings.debugView == shared::kViewFinal &&
+                   settings.accumulationFrame < 0 && taaPass_;
   const bool motion = (taa || settings.debugView == shared::kViewMotion) && motionVectorsPass_;
   const float sceneRadius = scene_.bounds.valid() ? scene_.bounds.radius() : 10.0f;
   const bool cut = !previousCameraValid_ || isCameraCut(previousCamera_, camera, sceneRadius);

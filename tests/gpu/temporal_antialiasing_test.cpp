@@ -5,7 +5,7 @@
 //  - a camera panning at constant speed: frames of the pan against the supersampled render of the same
 //    camera >= 30 dB (no smearing);
 //  - a camera cut: the first frame after it is the first frame of a fresh history, bit for bit (no trace
-//    of the previous view);
+//    of the previous view); supersampled frames ignore TAA;
 //  - a translating box over a wall: the pixels it uncovered match the wall's supersampled render >= 30 dB
 //    (no trail), on both G-buffer paths; the box's motion vectors are its translation in pixels;
 //  - skinned vertices: RiggedSimple's root joint slid along the camera's right by w moves every pixel of the
@@ -167,6 +167,9 @@ TEST_F(AntiAliasingTemporalTest, ACameraCutDropsTheHistory) {
   // A small turn is no cut: the history goes on.
   (void)render.session->render(1, turned(after, 0.5f), taa);
   EXPECT_EQ(render.session->renderer().taaFramesSinceReset(), 2u);
+  // Supersampled frames jitter by their own schedule: TAA in their settings changes nothing.
+  EXPECT_EQ(meanDifference(render.session->renderSupersampled(4, after, taa), render.session->renderSupersampled(4, after, {})),
+            0.0);
 }
 
 // The moving-object scene: a lit wall at z = 0 facing +Z and a red emissive box in front of it.

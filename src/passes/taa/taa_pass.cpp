@@ -119,13 +119,14 @@ Result<TargetImage> TaaPass::addTo(frame::RenderGraph& graph, const FrameTargets
                     vkCmdClearColorImage(commandBuffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
                   });
   }
-  const shared::TaaPushConstants push{.jitter = glm::vec2(frame.uniforms->jitter),
-                                      .stillWeight = parameters.stillWeight,
+  const shared::TaaPushConstants push{.stillWeight = parameters.stillWeight,
                                       .movingWeight = parameters.movingWeight,
                                       .velocityRejection = parameters.velocityRejectionPixels,
                                       .resetHistory = reset ? 1u : 0u,
                                       .padding0 = 0,
-                                      .padding1 = 0};
+                                      .padding1 = 0,
+                                      .padding2 = 0,
+                                      .padding3 = 0};
   const VkDescriptorSet set = sets_[current][motion.index];
   graph.addPass("taa",
                 {{targets.hdr.handle, frame::Use::SampledCompute},

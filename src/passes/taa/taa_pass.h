@@ -11,8 +11,6 @@
 
 #include <array>
 
-#include <glm/vec2.hpp>
-
 #include "core/result.h"
 #include "frame/render_graph.h"
 #include "gpu/descriptors.h"
@@ -41,7 +39,7 @@ class TaaPass {
   // The next frame ignores the history (a camera cut).
   void resetHistory() { historyValid_ = false; }
 
-  // Adds the resolve and returns its image (the tone map's input). `jitter`: this frame's, in pixels.
+  // Adds the resolve and returns its image (the tone map's input): `motion` is this frame's motion vectors.
   // Fails only when allocation fails.
   Result<TargetImage> addTo(frame::RenderGraph& graph, const FrameTargets& targets,
                             const MotionVectorsPass::Targets& motion, const PassFrame& frame,
