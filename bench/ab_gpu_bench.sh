@@ -37,7 +37,7 @@ record_card "$out/results"
 
 measure() {  # measure SIDE NAME ARGS...
   local side=$1 name=$2; shift 2
-  ".gpu/$side/salamander" bench "$@" --stats "$out/results/$name-$side.json" > "$out/results/$name-$side.txt" 2>&1
+  ".gpu/$side/salamander" bench --aa none "$@" --stats "$out/results/$name-$side.json" > "$out/results/$name-$side.txt" 2>&1
   echo "$name $side rc=$?"
 }
 
@@ -49,9 +49,9 @@ for round in $(seq "$rounds"); do
   done
 done
 for side in baseline bin; do
-  ".gpu/$side/salamander" --headless --size 960x540 --frames 2 --out "$out/results/image-default-$side.png" \
+  ".gpu/$side/salamander" --headless --size 960x540 --frames 2 --aa none --out "$out/results/image-default-$side.png" \
     > "$out/results/image-default-$side.txt" 2>&1
-  ".gpu/$side/salamander" "$sponza" --headless --camera "$draco_camera" --size 960x540 --frames 2 \
+  ".gpu/$side/salamander" "$sponza" --headless --camera "$draco_camera" --size 960x540 --frames 2 --aa none \
     --out "$out/results/image-draco-$side.png" > "$out/results/image-draco-$side.txt" 2>&1
 done
 for scene in default draco; do

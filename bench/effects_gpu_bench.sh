@@ -34,11 +34,14 @@ measure() {  # measure SIDE NAME ARGS...
 }
 supports_aa() { ".gpu/bin/salamander" --help 2>&1 | grep -- "--aa" | grep -q "$1"; }
 
+# --aa none where nothing else is said: TAA is the CLI's default since issue 16.
 for side in baseline bin; do
-  measure "$side" sponza-4k-off "${sponza[@]}" --size 3840x2160 --frames 200
-  measure "$side" sponza-4k-flythrough "${sponza[@]}" --size 3840x2160 --frames 200 --camera-path flythrough
-  measure "$side" sponza-1080p-flythrough "${sponza[@]}" --size 1920x1080 --frames 200 --camera-path flythrough
+  measure "$side" sponza-4k-off "${sponza[@]}" --size 3840x2160 --frames 200 --aa none
+  measure "$side" sponza-4k-flythrough "${sponza[@]}" --size 3840x2160 --frames 200 --aa none --camera-path flythrough
+  measure "$side" sponza-1080p-flythrough "${sponza[@]}" --size 1920x1080 --frames 200 --aa none --camera-path flythrough
 done
+# The effects the baseline has too, for the A/B of their passes.
+measure baseline sponza-4k-all-on-fxaa "${sponza[@]}" --size 3840x2160 --frames 200 --aa fxaa --ao on --exposure auto --bloom 0.04
 measure bin sponza-4k-fxaa "${sponza[@]}" --size 3840x2160 --frames 200 --aa fxaa
 if supports_aa taa; then
   measure bin sponza-4k-taa "${sponza[@]}" --size 3840x2160 --frames 200 --aa taa
@@ -46,11 +49,11 @@ if supports_aa taa; then
 fi
 measure bin sponza-4k-all-on-fxaa "${sponza[@]}" --size 3840x2160 --frames 200 --aa fxaa --ao on --exposure auto --bloom 0.04
 if [ -f .gpu/assets/TransmissionTest.glb ]; then
-  measure bin transmission-4-4k stress:.gpu/assets/TransmissionTest.glb:4 --size 3840x2160 --frames 200
+  measure bin transmission-4-4k stress:.gpu/assets/TransmissionTest.glb:4 --size 3840x2160 --frames 200 --aa none
 fi
 # The accumulate pass: a still, 16 jittered frames.
 .gpu/bin/salamander .gpu/assets/sponza_cd.glb --camera "$draco_camera" --lights 1024 --headless --size 3840x2160 \
-  --supersample 16 --stats "$out/effects/supersample16-bin.json" --out "$out/effects/supersample16.png" \
+  --aa none --supersample 16 --stats "$out/effects/supersample16-bin.json" --out "$out/effects/supersample16.png" \
   > "$out/effects/supersample16-bin.txt" 2>&1
 echo "supersample16 rc=$?"
 tar -C "$out" -czf "$out/effects.tgz" effects && rm -rf "$out/effects"

@@ -22,7 +22,7 @@ record_card "$out/results"
 run() {  # run NAME ARGS...
   local name=$1; shift
   local start=$(date +%s%N)
-  "$bin" bench "$@" --stats "$out/results/$name.json" > "$out/results/$name.txt" 2>&1
+  "$bin" bench --aa none "$@" --stats "$out/results/$name.json" > "$out/results/$name.txt" 2>&1
   local rc=$?
   printf '%-44s rc=%d %6d ms\n' "$name" "$rc" $(( ($(date +%s%N) - start) / 1000000 ))
 }
@@ -50,7 +50,7 @@ draco_images() {
   for variant in core vulkan12-no-bda explicit-gradients; do
     SALAMANDER_DEVICE_PROFILE=$([ $variant = vulkan12-no-bda ] && echo $variant) \
       SALAMANDER_HELPER_INVOCATIONS=$([ $variant = explicit-gradients ] && echo untrusted) \
-      "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 \
+      "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 --aa none \
       --out "$out/results/image-$variant.png" > "$out/results/image-$variant.txt" 2>&1
     echo "image $variant rc=$?"
   done
@@ -65,7 +65,7 @@ visibility_checks() {
   draco_run draco-4k-1024-raster-no-shadow-cache 3840x2160 1024 compute 100 10 --gbuffer raster --shadow-cache off
   draco_run draco-1080p-1024-visibility 1920x1080 1024 compute 200 10 --gbuffer visibility
   for path in raster visibility; do
-    "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 --gbuffer $path \
+    "$bin" .gpu/assets/sponza_cd.glb --headless --camera "$draco_camera" --size 960x540 --frames 2 --aa none --gbuffer $path \
       --out "$out/results/image-gbuffer-$path.png" > "$out/results/image-gbuffer-$path.txt" 2>&1
     echo "image gbuffer $path rc=$?"
   done
@@ -85,7 +85,7 @@ sys.exit(1 if missing else 0)
 PY
   local cache=$(mktemp -d)
   for load in cold cached; do
-    SALAMANDER_CACHE_DIR=$cache "$bin" "$sponza" --headless --camera BenchCamera --size 960x540 --frames 2 \
+    SALAMANDER_CACHE_DIR=$cache "$bin" "$sponza" --headless --camera BenchCamera --size 960x540 --frames 2 --aa none \
       --out "$out/results/image-decoded-$load.png" > "$out/results/image-decoded-$load.txt" 2>&1
     echo "image decoded $load rc=$? $(grep -m1 '^load:' "$out/results/image-decoded-$load.txt")"
   done
