@@ -23,7 +23,7 @@ vec3 sampleViewerBackgroundDirection(vec3 ray) {
 
 // `uv`: the pixel's centre in [0, 1]^2, (0, 0) top-left (fullscreen.vert's outUv).
 vec3 backgroundRadiance(vec2 uv) {
-  if (frame.debugView != kViewFinal) return vec3(0.0);
+  if (frame.debugView != kViewFinal || (frame.flags & kFlagBlackBackground) != 0u) return vec3(0.0);
   vec4 clip = vec4(uv * 2.0 - 1.0, 1e-6, 1.0);
   vec4 world = frame.inverseViewProjection * clip;
   vec3 direction = normalize(world.xyz / world.w - frame.cameraPosition.xyz);

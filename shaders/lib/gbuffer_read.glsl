@@ -68,6 +68,8 @@ vec3 debugColor(Surface surface, float depth, uint lightCount) {
     case kViewSpecular: return vec3(0.04);
     case kViewSheen: return vec3(0.0);
     case kViewSheenRoughness: return vec3(0.0);
+    case kViewTransmission: return vec3(0.0);  // transmissive surfaces are not in the G-buffer (passes/transmission)
+    case kViewThickness: return vec3(0.0);
   }
   return vec3(1, 0, 1);
 }

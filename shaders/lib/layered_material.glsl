@@ -8,7 +8,11 @@
 //   clearcoat GGX lobe on the coat normal (the geometric normal unless a clearcoat normal texture is given),
 //             F0 from the ior, mixed over everything below by clearcoat * Fresnel(coat normal, v); the
 //             emission is attenuated by the same factor;
-//   unlit     base colour * vertex colour, nothing else.
+//   unlit     base colour * vertex colour, nothing else;
+//   transmission (KHR_materials_transmission, _volume) the diffuse lobe mixed, by the transmission factor,
+//             with the light refracted through the surface: for the IBL the scene copy sampled along the
+//             refracted ray (lib/transmission.glsl fills transmittedLight; passes/transmission), for each
+//             light the Sample Viewer's mirrored-GGX lobe seen from the refracted ray's exit point.
 // Fragment shaders only. Needs lib/lighting.glsl (set 0, set 2) and lib/material.glsl (set 1); declares
 // set 3, the material's extension parameters and textures (shaders/shared/material_extension_types.h).
 #ifndef SALAMANDER_LAYERED_MATERIAL_GLSL
@@ -27,7 +31,9 @@ layout(set = 3, binding = 4) uniform sampler2D clearcoatRoughnessTexture;
 layout(set = 3, binding = 5) uniform sampler2D clearcoatNormalTexture;
 layout(set = 3, binding = 6) uniform sampler2D sheenColorTexture;
 layout(set = 3, binding = 7) uniform sampler2D sheenRoughnessTexture;
-layout(set = 3, binding = 8) uniform sampler2D sheenTables;  // upload/sheen_lut.h
+layout(set = 3, binding = 8) uniform sampler2D transmissionTexture;
+layout(set = 3, binding = 9) uniform sampler2D thicknessTexture;
+layout(set = 3, binding = 10) uniform sampler2D sheenTables;  // upload/sheen_lut.h
 layout(set = 2, binding = 5) uniform samplerCube charlieMap;  // passes/ibl_bake: the sheen IBL
 
 struct LayeredSurface {
@@ -42,6 +48,13 @@ struct LayeredSurface {
   float sheenRoughness;
   bool unlit;
   vec3 unlitColor;
+  float transmission;      // KHR_materials_transmission factor * texture R (0: opaque)
+  float thickness;         // KHR_materials_volume thickness factor * texture G, object space (0: thin-walled)
+  vec3 attenuationColor;
+  float attenuationDistance;  // 0: infinity
+  float ior;
+  vec3 transmissionRay;    // world-space refracted ray through the thickness (lib/transmission.glsl)
+  vec3 transmittedLight;   // the refracted view of the scene behind, already weighted (lib/transmission.glsl)
 };
 
 SlotCoordinate extensionCoordinate(MaterialExtensionData extensions, uint slot, MaterialCoordinates coordinates) {
@@ -136,6 +149,26 @@ LayeredSurface layeredSurface(MaterialData material, MaterialExtensionData exten
     }
   }
 
+  surface.ior = extensions.ior;
+  surface.transmission = 0.0;
+  surface.thickness = 0.0;
+  surface.attenuationColor = extensions.attenuationColor;
+  surface.attenuationDistance = extensions.attenuationDistance;
+  surface.transmissionRay = vec3(0.0);
+  surface.transmittedLight = vec3(0.0);
+  if ((extensions.flags & kExtensionTransmission) != 0u) {
+    surface.transmission = extensions.transmissionFactor;
+    if ((extensions.textureFlags & kHasTransmissionTexture) != 0u) {
+      surface.transmission *= sampleExtension(transmissionTexture, extensions, 7u, surfaceInput.coordinates).r;
+    }
+    if ((extensions.flags & kExtensionVolume) != 0u) {
+      surface.thickness = extensions.thicknessFactor;
+      if ((extensions.textureFlags & kHasThicknessTexture) != 0u) {
+        surface.thickness *= sampleExtension(thicknessTexture, extensions, 8u, surfaceInput.coordinates).g;
+      }
+    }
+  }
+
   surface.sheenColor = vec3(0.0);
   surface.sheenRoughness = 0.0;
   if ((extensions.flags & kExtensionSheen) != 0u) {
@@ -199,8 +232,36 @@ float sheenAlbedo(float cosTheta, float sheenRoughness) {
   return texture(sheenTables, vec2(cosTheta, sheenRoughness)).r;
 }
 
+// KHR_materials_volume's Beer-Lambert attenuation over `distance` (none at attenuationDistance 0: infinity).
+vec3 volumeAttenuation(LayeredSurface surface, float distance) {
+  if (surface.attenuationDistance <= 0.0) return vec3(1.0);
+  return pow(surface.attenuationColor, vec3(distance / surface.attenuationDistance));
+}
+
+// The roughness the refraction sees (the Sample Viewer's applyIorToRoughness): none at ior 1, full from 1.5.
+float iorRoughness(float roughness, float ior) { return roughness * clamp(ior * 2.0 - 2.0, 0.0, 1.0); }
+
+// The light transmitted towards v from light arriving along `l` (from the refracted ray's exit point), per
+// unit irradiance, as the Sample Viewer's getPunctualRadianceTransmission: the GGX lobe around the direction
+// l mirrored through the surface, (1 - F) of it, tinted by the base colour; then Beer-Lambert.
+vec3 transmittedPunctual(LayeredSurface surface, vec3 v, vec3 l) {
+  vec3 n = surface.base.normal;
+  float perceptual = max(surface.base.roughness, kMinimumRoughness);
+  float alpha = iorRoughness(perceptual * perceptual, surface.ior);
+  vec3 mirrored = normalize(l + 2.0 * n * dot(-l, n));
+  vec3 h = normalize(mirrored + v);
+  float VdotH = clamp(dot(v, h), 0.0, 1.0);
+  vec3 fresnel = surface.f0Dielectric + (1.0 - surface.f0Dielectric) * pow(1.0 - VdotH, 5.0);
+  float lobe = distributionGgx(clamp(dot(n, h), 0.0, 1.0), max(alpha, 1e-6)) *
+               visibilitySmithGgxCorrelated(clamp(abs(dot(n, v)), 1e-4, 1.0), clamp(dot(n, mirrored), 0.0, 1.0),
+                                            max(alpha, 1e-6));
+  return (1.0 - fresnel) * surface.base.baseColor * lobe * volumeAttenuation(surface, length(surface.transmissionRay));
+}
+
 // Radiance towards v from light arriving along l with irradiance `irradiance` (perpendicular to l).
-vec3 layeredLight(LayeredSurface surface, vec3 v, vec3 l, vec3 irradiance, float clearcoatFresnel) {
+// `transmittedL`: the direction towards the light from the refracted ray's exit point (used only with
+// transmission).
+vec3 layeredLight(LayeredSurface surface, vec3 v, vec3 l, vec3 irradiance, float clearcoatFresnel, vec3 transmittedL) {
   vec3 n = surface.base.normal;
   vec3 h = normalize(l + v);
   float NdotL = clamp(dot(n, l), 0.0, 1.0);
@@ -214,6 +275,9 @@ vec3 layeredLight(LayeredSurface surface, vec3 v, vec3 l, vec3 irradiance, float
   vec3 dielectricFresnel = weightedF0 + (vec3(surface.specularWeight) - weightedF0) * pow(1.0 - VdotH, 5.0);
   vec3 metalFresnel = fresnelSchlick(surface.base.baseColor, VdotH);
   vec3 diffuse = irradiance * NdotL * surface.base.baseColor / PI;
+  if (surface.transmission > 0.0) {
+    diffuse = mix(diffuse, irradiance * transmittedPunctual(surface, v, transmittedL), surface.transmission);
+  }
   vec3 specular =
       irradiance * NdotL * distributionGgx(NdotH, alpha) * visibilitySmithGgxCorrelated(NdotV, NdotL, alpha);
   vec3 color = mix(mix(diffuse, specular, dielectricFresnel), metalFresnel * specular, surface.base.metallic);
@@ -250,7 +314,8 @@ vec3 layeredPunctualLight(LightData light, LayeredSurface surface, vec3 v, float
     float spot = clamp(dot(light.direction, -l) * light.spotScale + light.spotOffset, 0.0, 1.0);
     attenuation *= spot * spot;
   }
-  return layeredLight(surface, v, l, light.color * attenuation, clearcoatFresnel);
+  vec3 transmittedL = normalize(light.position - (surface.base.position + surface.transmissionRay));
+  return layeredLight(surface, v, l, light.color * attenuation, clearcoatFresnel, transmittedL);
 }
 
 vec3 layeredImageBasedLight(LayeredSurface surface, vec3 v, float clearcoatFresnel) {
@@ -259,9 +324,13 @@ vec3 layeredImageBasedLight(LayeredSurface surface, vec3 v, float clearcoatFresn
   float NdotV = clamp(dot(n, v), 0.0, 1.0);
   float roughness = surface.base.roughness;
   vec2 fab = texture(brdfLut, vec2(NdotV, roughness)).rg;
-  vec3 diffuse = texture(irradianceMap, environmentDirection(n)).rgb * surface.base.baseColor;
+  // The environment intensity scales the environment's samples, not the scene copy's (already radiance).
+  float intensity = frame.environment.x;
+  vec3 diffuse = texture(irradianceMap, environmentDirection(n)).rgb * intensity * surface.base.baseColor;
+  if (surface.transmission > 0.0) diffuse = mix(diffuse, surface.transmittedLight, surface.transmission);
   float mips = frame.environment.y - 1.0;
-  vec3 specularLight = textureLod(prefilteredMap, environmentDirection(reflect(-v, n)), roughness * mips).rgb;
+  vec3 specularLight =
+      textureLod(prefilteredMap, environmentDirection(reflect(-v, n)), roughness * mips).rgb * intensity;
   vec3 dielectric = mix(diffuse, specularLight, layeredIblWeight(surface.f0Dielectric, surface.specularWeight, NdotV,
                                                                  roughness, fab));
   vec3 metal = specularLight * layeredIblWeight(surface.base.baseColor, 1.0, NdotV, roughness, fab);
@@ -269,17 +338,17 @@ vec3 layeredImageBasedLight(LayeredSurface surface, vec3 v, float clearcoatFresn
   if (maxComponent(surface.sheenColor) > 0.0) {
     // The Charlie-prefiltered cube, looked up along the reflection as the Sample Viewer does.
     vec3 sheenLight =
-        textureLod(charlieMap, environmentDirection(reflect(-v, n)), surface.sheenRoughness * mips).rgb;
+        textureLod(charlieMap, environmentDirection(reflect(-v, n)), surface.sheenRoughness * mips).rgb * intensity;
     float charlie = texture(sheenTables, vec2(NdotV, surface.sheenRoughness)).g;
     vec3 sheen = sheenLight * surface.sheenColor * charlie;
     color = sheen + color * (1.0 - maxComponent(surface.sheenColor) * sheenAlbedo(NdotV, surface.sheenRoughness));
   }
   if (surface.clearcoat > 0.0) {
     vec3 coatLight = textureLod(prefilteredMap, environmentDirection(reflect(-v, surface.clearcoatNormal)),
-                                surface.clearcoatRoughness * mips).rgb;
+                                surface.clearcoatRoughness * mips).rgb * intensity;
     color = mix(color, coatLight, surface.clearcoat * clearcoatFresnel);
   }
-  return color * frame.environment.x * surface.base.occlusion;
+  return color * surface.base.occlusion;
 }
 
 // The clear coat's Fresnel towards the viewer (0 without a coat), which weights the coat over the layers below.
@@ -298,7 +367,7 @@ vec3 shadeLayeredSurface(LayeredSurface surface, vec3 v, uint firstLight, uint l
   if ((frame.flags & kFlagSun) != 0u) {
     float visibility = sunVisibility(surface.base.position, surface.base.normal);
     color += layeredLight(surface, v, frame.sunDirection.xyz, frame.sunColor.rgb * frame.sunDirection.w * visibility,
-                          clearcoatFresnel);
+                          clearcoatFresnel, frame.sunDirection.xyz);
   }
   for (uint index = firstLight; index < firstLight + lightCount; ++index) {
     color += layeredPunctualLight(lights[index], surface, v, clearcoatFresnel);
@@ -315,6 +384,8 @@ vec3 layeredDebugColor(LayeredSurface surface) {
     case kViewSpecular: return surface.f0Dielectric * surface.specularWeight;
     case kViewSheen: return surface.sheenColor;
     case kViewSheenRoughness: return vec3(surface.sheenRoughness);
+    case kViewTransmission: return vec3(surface.transmission);
+    case kViewThickness: return vec3(surface.thickness);
   }
   return vec3(1, 0, 1);
 }

@@ -36,6 +36,11 @@ SHARED_CONST(uint, kViewSheenRoughness, 17u);
 SHARED_CONST(uint, kViewScreenSpaceAmbientOcclusion, 18u);
 // A colour per meshlet (scene/meshlets.h), written into the G-buffer's albedo by both G-buffer paths.
 SHARED_CONST(uint, kViewMeshlets, 19u);
+// KHR_materials_transmission / _volume (passes/transmission): the transmission factor (texture included) and
+// the volume thickness (factor * texture G, in the mesh's object units; 0 for thin-walled surfaces), on
+// every transmissive surface; other surfaces show 0.
+SHARED_CONST(uint, kViewTransmission, 20u);
+SHARED_CONST(uint, kViewThickness, 21u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);
@@ -56,6 +61,9 @@ SHARED_CONST(uint, kFlagOctahedralNormals, 64u);  // G-buffer normal encoding (l
 SHARED_CONST(uint, kFlagAmbientOcclusion, 128u);
 // The tone map takes its exposure from ExposureState (passes/exposure) instead of environment.w.
 SHARED_CONST(uint, kFlagAutoExposure, 256u);
+// The background is black instead of the environment (RenderSettings::background off: the Sample Viewer's
+// references made with --background 0, which its transmission copy sees as well).
+SHARED_CONST(uint, kFlagBlackBackground, 512u);
 
 struct FrameUniforms {
   mat4 view;

@@ -5,11 +5,13 @@
 namespace salamander::renderer {
 
 namespace {
-constexpr std::array<const char*, 20> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+constexpr std::array<const char*, 22> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
                                                     "depth",  "position", "ao",     "emissive",        "shadow-cascades",
                                                     "irradiance", "light-count", "clearcoat", "clearcoat-roughness",
                                                     "clearcoat-normal", "specular", "sheen", "sheen-roughness", "ssao",
-                                                    "meshlets"};
+                                                    "meshlets",
+                                                    // KHR_materials_transmission / _volume (kViewTransmission ..)
+                                                    "transmission", "thickness"};
 constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
 
 template <std::size_t N>

@@ -45,6 +45,9 @@ struct RenderSettings {
   // (cubemap.vert sets the view-projection's translation column to (0,0,0,0.1)): a ~10% wider-looking
   // background. On: Salamander reproduces that for comparisons; off: the exact view ray (the default).
   bool sampleViewerBackground = false;
+  // Off: the background is black (what the Sample Viewer shows with --background 0; transmissive surfaces
+  // then see black behind them, as its transmission copy does). Tests only, no command-line option.
+  bool background = true;
   // G-buffer normals: octahedral with 16 bits a coordinate (default) or the seed's n * 0.5 + 0.5 in 8 bits
   // a component (lib/packing.glsl).
   bool octahedralNormals = true;

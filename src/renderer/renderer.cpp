@@ -130,6 +130,12 @@ Status Renderer::initialize(const RendererOptions& options) {
   auto forwardMaterials = passes::ForwardMaterialsPass::create(context_, layouts);
   if (!forwardMaterials) return forwardMaterials.error();
   forwardMaterialsPass_ = std::move(forwardMaterials).value();
+  auto sceneCopy = passes::SceneCopyPass::create(context_);
+  if (!sceneCopy) return sceneCopy.error();
+  sceneCopyPass_ = std::move(sceneCopy).value();
+  auto transmission = passes::TransmissionPass::create(context_, layouts);
+  if (!transmission) return transmission.error();
+  transmissionPass_ = std::move(transmission).value();
   auto exposure = passes::ExposurePass::create(context_);
   if (!exposure) return exposure.error();
   exposurePass_ = std::move(exposure).value();
@@ -173,6 +179,7 @@ Status Renderer::resize(VkExtent2D extent) {
   targets_ = std::move(targets).value();
   shadowCache_.invalidate();
   bloomPass_.releaseLevels();  // reallocated for the new extent by the next frame with bloom on
+  sceneCopyPass_.releaseImage();  // likewise by the next frame with a transmissive draw
   accumulatePass_.release();   // likewise by the next accumulating frame (which must restart at frame 0)
   fxaaPass_.release();
   exposurePass_.forgetTargets();  // its set names the hdr target
@@ -280,7 +287,8 @@ void Renderer::updateUniforms(const CameraState& camera, const RenderSettings& s
             (settings.sampleViewerBackground ? shared::kFlagSampleViewerBackground : 0u) |
             (settings.octahedralNormals ? shared::kFlagOctahedralNormals : 0u) |
             (settings.ambientOcclusion && ambientOcclusionPass_ ? shared::kFlagAmbientOcclusion : 0u) |
-            (settings.autoExposure ? shared::kFlagAutoExposure : 0u);
+            (settings.autoExposure ? shared::kFlagAutoExposure : 0u) |
+            (settings.background ? 0u : shared::kFlagBlackBackground);
 
   FrameSlot& frameSlot = slots_[slot];
   std::memcpy(frameSlot.uniforms.mapped(), &u, sizeof(u));
@@ -295,6 +303,7 @@ void Renderer::collectDraws(const CameraState& camera) {
   passFrame_.opaqueDraws.clear();
   passFrame_.blendDraws.clear();
   passFrame_.extensionDraws.clear();
+  passFrame_.transmissionDraws.clear();
   const Frustum frustum = frustumFrom(uniforms_.unjitteredViewProjection, camera.zfar <= 0.0f);
   auto distanceSquared = [&](const upload::GpuDraw* draw) {
     const glm::vec3 offset = draw->worldBounds.center() - camera.eye;
@@ -306,6 +315,11 @@ void Renderer::collectDraws(const CameraState& camera) {
   for (const upload::GpuDraw& draw : scene_.blendDraws) {
     if (intersects(frustum, draw.worldBounds)) passFrame_.blendDraws.push_back(&draw);
   }
+  for (const upload::GpuDraw& draw : scene_.transmissionDraws) {
+    if (intersects(frustum, draw.worldBounds)) passFrame_.transmissionDraws.push_back(&draw);
+  }
+  std::sort(passFrame_.transmissionDraws.begin(), passFrame_.transmissionDraws.end(),
+            [&](auto a, auto b) { return distanceSquared(a) < distanceSquared(b); });
   // Opaque front to back (early depth rejection); blended back to front (correct "over" compositing).
   std::sort(passFrame_.opaqueDraws.begin(), passFrame_.opaqueDraws.end(),
             [&](auto a, auto b) { return distanceSquared(a) < distanceSquared(b); });
@@ -392,6 +406,16 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
   // fills the view (the default scene, docs/PERF.md run 7).
   if (settings.lighting != LightingPath::Compute) skyboxPass_.addTo(graph, frameTargets_, passFrame_);
   forwardMaterialsPass_.addTo(graph, frameTargets_, passFrame_);
+  // KHR_materials_transmission: the lit opaque frame is copied with its mips, then the transmissive draws
+  // (absent until now) sample it; a frame without a visible transmissive draw records neither.
+  if (!passFrame_.transmissionDraws.empty()) {
+    auto copy = sceneCopyPass_.addTo(graph, frameTargets_.hdr, frameTargets_.extent);
+    if (copy) {
+      transmissionPass_.addTo(graph, frameTargets_, passFrame_, *copy);
+    } else {
+      log::warn("transmissive draws skipped: {}", copy.error().message);
+    }
+  }
   forwardPass_.addTo(graph, frameTargets_, passFrame_);
   // Supersampling: the mean of the jittered frames so far replaces the HDR image, before bloom.
   if (settings.accumulationFrame >= 0) {
@@ -434,6 +458,7 @@ void Renderer::buildFrame(frame::RenderGraph& graph, const passes::TargetImage& 
 void Renderer::finishFrame(const frame::RenderGraph& graph) {
   targets_.rememberStates(graph, frameTargets_);
   bloomPass_.finishFrame(graph);
+  sceneCopyPass_.finishFrame(graph);
   accumulatePass_.finishFrame(graph);
   fxaaPass_.finishFrame(graph);
   if (skinningPass_) skinningPass_->finishFrame(graph);
@@ -443,7 +468,7 @@ void Renderer::finishFrame(const frame::RenderGraph& graph) {
 }
 
 VkDeviceSize Renderer::renderTargetBytes() const {
-  return targets_.bytes() + bloomPass_.bytes() + accumulatePass_.bytes() + fxaaPass_.bytes() +
+  return targets_.bytes() + bloomPass_.bytes() + sceneCopyPass_.bytes() + accumulatePass_.bytes() + fxaaPass_.bytes() +
          (visibilityPass_ ? visibilityPass_->bufferBytes() : 0) +
          (ambientOcclusionPass_ ? ambientOcclusionPass_->bytes() : 0);
 }

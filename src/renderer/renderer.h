@@ -21,6 +21,8 @@
 #include "passes/depth_prepass/depth_prepass.h"
 #include "passes/forward_blend/forward_pass.h"
 #include "passes/forward_materials/forward_materials_pass.h"
+#include "passes/scene_copy/scene_copy_pass.h"
+#include "passes/transmission/transmission_pass.h"
 #include "passes/gbuffer/gbuffer_pass.h"
 #include "passes/ibl_bake/environment.h"
 #include "passes/lighting/lighting_pass.h"
@@ -123,6 +125,8 @@ class Renderer {
   passes::SkyboxPass skyboxPass_;
   passes::ForwardBlendPass forwardPass_;
   passes::ForwardMaterialsPass forwardMaterialsPass_;
+  passes::SceneCopyPass sceneCopyPass_;        // KHR_materials_transmission: only with a visible transmissive draw
+  passes::TransmissionPass transmissionPass_;
   passes::AccumulatePass accumulatePass_;
   passes::BloomPass bloomPass_;
   passes::FxaaPass fxaaPass_;

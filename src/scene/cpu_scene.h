@@ -138,7 +138,19 @@ struct MaterialExtensions {
   float sheenRoughnessFactor = 0.0f;      // [0, 1]
   TextureSlot sheenColorTexture;          // sRGB RGB
   TextureSlot sheenRoughnessTexture;      // A channel
-  [[nodiscard]] bool any() const { return unlit || specular || clearcoat || sheen; }
+  // KHR_materials_transmission: the fraction of the light that passes through the surface (refracted view of
+  // the scene behind it, passes/transmission); the material is drawn after the opaque frame is copied.
+  bool transmission = false;
+  float transmissionFactor = 0.0f;        // [0, 1]
+  TextureSlot transmissionTexture;        // R channel
+  // KHR_materials_volume (meaningful with transmission): the thickness of the volume under the surface in
+  // the mesh's object space (scaled by the node's matrix), and Beer-Lambert attenuation inside it.
+  bool volume = false;
+  float thicknessFactor = 0.0f;           // >= 0; 0: a thin-walled surface
+  TextureSlot thicknessTexture;           // G channel
+  glm::vec3 attenuationColor{1.0f};       // [0, 1]
+  float attenuationDistance = 0.0f;       // > 0; 0 stands for the specification's default, infinity
+  [[nodiscard]] bool any() const { return unlit || specular || clearcoat || sheen || transmission; }
 };
 
 struct Material {
@@ -178,7 +190,7 @@ inline std::array<MaterialTextureSlot, 5> materialTextureSlots(const Material& m
 
 // The extension texture slots in the order of their descriptor bindings in the extension set
 // (shaders/shared/material_extension_types.h), each with its colour space, as materialTextureSlots.
-inline std::array<MaterialTextureSlot, 7> extensionTextureSlots(const Material& material) {
+inline std::array<MaterialTextureSlot, 9> extensionTextureSlots(const Material& material) {
   const MaterialExtensions& e = material.extensions;
   return {{{&e.specularTexture, ColorSpace::Linear},
            {&e.specularColorTexture, ColorSpace::Srgb},
@@ -186,7 +198,9 @@ inline std::array<MaterialTextureSlot, 7> extensionTextureSlots(const Material& 
            {&e.clearcoatRoughnessTexture, ColorSpace::Linear},
            {&e.clearcoatNormalTexture, ColorSpace::Linear},
            {&e.sheenColorTexture, ColorSpace::Srgb},
-           {&e.sheenRoughnessTexture, ColorSpace::Linear}}};
+           {&e.sheenRoughnessTexture, ColorSpace::Linear},
+           {&e.transmissionTexture, ColorSpace::Linear},
+           {&e.thicknessTexture, ColorSpace::Linear}}};
 }
 
 // A triangle list inside the global vertex/index arrays. Indices are relative to vertexOffset.

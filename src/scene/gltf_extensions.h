@@ -44,6 +44,12 @@ inline constexpr std::array kGltfExtensions = {
     GltfExtension{"KHR_materials_sheen", GltfExtensionSupport::Implemented,
                   "a sheen layer over the base: colour and roughness, factors and textures "
                   "(passes/forward_materials)"},
+    GltfExtension{"KHR_materials_transmission", GltfExtensionSupport::Implemented,
+                  "the refracted view of the opaque scene behind the surface, factor and texture "
+                  "(passes/scene_copy, passes/transmission)"},
+    GltfExtension{"KHR_materials_volume", GltfExtensionSupport::Implemented,
+                  "thickness (factor, texture) and Beer-Lambert attenuation along the refracted ray "
+                  "(passes/transmission)"},
     GltfExtension{"KHR_materials_variants", GltfExtensionSupport::Implemented,
                   "material variants: --variant NAME gives the primitives that variant's materials, else the "
                   "defaults (scene/gltf_variants.cpp)"},

@@ -148,7 +148,10 @@ class MaterialConverter {
                              material.extensions.specularColorFactor.b, material.extensions.clearcoatFactor,
                              material.extensions.clearcoatRoughnessFactor, material.extensions.clearcoatNormalScale,
                              material.extensions.sheenColorFactor.r, material.extensions.sheenColorFactor.g,
-                             material.extensions.sheenColorFactor.b, material.extensions.sheenRoughnessFactor};
+                             material.extensions.sheenColorFactor.b, material.extensions.sheenRoughnessFactor,
+                             material.extensions.transmissionFactor, material.extensions.thicknessFactor,
+                             material.extensions.attenuationColor.r, material.extensions.attenuationColor.g,
+                             material.extensions.attenuationColor.b, material.extensions.attenuationDistance};
     for (const float factor : factors) {
       if (!finite(factor)) return makeError("{}: a factor is not finite (or overflows a float)", what_);
     }
@@ -189,8 +192,8 @@ class MaterialConverter {
             clamped(value.b, 0.0f, maximum, key)};
   }
 
-  // KHR_materials_unlit, _ior, _specular, _clearcoat and _sheen: factors clamped to their ranges (with a
-  // warning), textures checked like the core slots (an index out of range fails the load).
+  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission and _volume: factors clamped to
+  // their ranges (with a warning), textures checked like the core slots (an index out of range fails the load).
   Status readShadingExtensions(const tinygltf::Material& source, MaterialExtensions& out) {
     if (extension(source.extensions, "KHR_materials_unlit") != nullptr) out.unlit = true;
     if (const tinygltf::Value* ior = extension(source.extensions, "KHR_materials_ior")) {
@@ -220,6 +223,30 @@ class MaterialConverter {
       out.sheenRoughnessFactor = factor(*sheen, "sheenRoughnessFactor", 0.0f, 0.0f, 1.0f);
       SALAMANDER_TRY(valueSlot("sheenColorTexture", *sheen, "sheenColorTexture", out.sheenColorTexture));
       SALAMANDER_TRY(valueSlot("sheenRoughnessTexture", *sheen, "sheenRoughnessTexture", out.sheenRoughnessTexture));
+    }
+    if (const tinygltf::Value* transmission = extension(source.extensions, "KHR_materials_transmission")) {
+      out.transmission = true;
+      out.transmissionFactor = factor(*transmission, "transmissionFactor", 0.0f, 0.0f, 1.0f);
+      SALAMANDER_TRY(valueSlot("transmissionTexture", *transmission, "transmissionTexture", out.transmissionTexture));
+    }
+    if (const tinygltf::Value* volume = extension(source.extensions, "KHR_materials_volume")) {
+      out.volume = true;
+      out.thicknessFactor = factor(*volume, "thicknessFactor", 0.0f, 0.0f, kUnbounded);
+      SALAMANDER_TRY(valueSlot("thicknessTexture", *volume, "thicknessTexture", out.thicknessTexture));
+      out.attenuationColor = colorFactor(*volume, "attenuationColor", glm::vec3(1.0f), 1.0f);
+      // The schema says exclusiveMinimum 0 and a default of +infinity (no attenuation), which JSON cannot
+      // spell: absent, zero or negative all mean "no attenuation" (0 here), with a warning for the latter two.
+      if (const std::optional<double> distance = numberMember(*volume, "attenuationDistance")) {
+        out.attenuationDistance = static_cast<float>(*distance);
+        if (!(out.attenuationDistance > 0.0f) && std::isfinite(out.attenuationDistance)) {
+          warnings_.add(fmt::format("{}: attenuationDistance {} is not above 0; using infinity (no attenuation)",
+                                    what_, *distance));
+          out.attenuationDistance = 0.0f;
+        }
+      }
+      if (!out.transmission) {
+        warnings_.add(fmt::format("{}: KHR_materials_volume without KHR_materials_transmission has no effect", what_));
+      }
     }
     return success();
   }

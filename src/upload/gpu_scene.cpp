@@ -404,12 +404,14 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
           .alphaMode = material.alphaMode,
           .shadingExtensions = material.extensions.any(),
       };
-      std::vector<GpuDraw>& list = material.alphaMode == scene::AlphaMode::Blend ? gpuScene.blendDraws : gpuScene.opaqueDraws;
+      const DrawList kind = material.alphaMode == scene::AlphaMode::Blend ? DrawList::Blend
+                            : material.extensions.transmission   ? DrawList::Transmission
+                                                                 : DrawList::Opaque;
+      std::vector<GpuDraw>& list = gpuScene.drawList(kind);
       draw.drawIndex = static_cast<std::uint32_t>(list.size());
       if (moving[instanceIndex]) {
-        const bool blend = material.alphaMode == scene::AlphaMode::Blend;
-        gpuScene.movingDraws_.push_back({.blend = blend, .index = draw.drawIndex});
-        gpuScene.movingOpaqueDraws_ = gpuScene.movingOpaqueDraws_ || !blend;
+        gpuScene.movingDraws_.push_back({.list = kind, .index = draw.drawIndex});
+        gpuScene.movingOpaqueDraws_ = gpuScene.movingOpaqueDraws_ || kind == DrawList::Opaque;
       }
       list.push_back(draw);
     }
@@ -426,15 +428,25 @@ Result<GpuScene> GpuScene::upload(gpu::GpuContext& context, const scene::CpuScen
                          .movingDraws = gpuScene.movingDraws_.size()};
   gpuScene.timings.uploadMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  log::info("uploaded '{}': {} draws ({} blended), {} textures, {:.1f} MiB in {:.0f} ms", cpu.name,
-            gpuScene.opaqueDraws.size() + gpuScene.blendDraws.size(), gpuScene.blendDraws.size(), gpuScene.textures.size(),
+  log::info("uploaded '{}': {} draws ({} blended, {} transmissive), {} textures, {:.1f} MiB in {:.0f} ms", cpu.name,
+            gpuScene.opaqueDraws.size() + gpuScene.blendDraws.size() + gpuScene.transmissionDraws.size(),
+            gpuScene.blendDraws.size(), gpuScene.transmissionDraws.size(), gpuScene.textures.size(),
             static_cast<double>(uploader.bytesUploaded()) / (1024.0 * 1024.0), gpuScene.timings.uploadMs);
   return gpuScene;
 }
 
+std::vector<GpuDraw>& GpuScene::drawList(DrawList list) {
+  switch (list) {
+    case DrawList::Blend: return blendDraws;
+    case DrawList::Transmission: return transmissionDraws;
+    case DrawList::Opaque: break;
+  }
+  return opaqueDraws;
+}
+
 void GpuScene::updateTransforms(const scene::CpuScene& scene) {
   for (const DrawReference& reference : movingDraws_) {
-    GpuDraw& draw = (reference.blend ? blendDraws : opaqueDraws)[reference.index];
+    GpuDraw& draw = drawList(reference.list)[reference.index];
     const glm::mat4& world = scene.instances.at(draw.instance).world;
     draw.previousWorld = draw.world;
     draw.world = world;

@@ -41,7 +41,7 @@ struct GpuDraw {
   // The material uses a KHR_materials_* shading extension (scene::MaterialExtensions::any): after the deferred
   // lighting, the forward materials pass redraws it with the layered material (passes/forward_materials).
   bool shadingExtensions = false;
-  std::uint32_t drawIndex = 0;  // position in its list (opaqueDraws or blendDraws): the visibility buffer's draw id
+  std::uint32_t drawIndex = 0;  // position in its list (opaqueDraws, blendDraws or transmissionDraws): the visibility buffer's draw id
 };
 
 struct UploadTimings {
@@ -94,6 +94,11 @@ class GpuScene {
   std::vector<VkDescriptorSet> extensionSets;  // one per material table entry
   std::vector<GpuDraw> opaqueDraws;  // OPAQUE and MASK
   std::vector<GpuDraw> blendDraws;   // BLEND, sorted per frame by the forward pass
+  // OPAQUE and MASK draws of KHR_materials_transmission materials: not in opaqueDraws (so neither in the
+  // G-buffer, the depth prepass, the visibility buffer nor the shadow casters), drawn by the transmission
+  // pass over a copy of the frame without them (passes/scene_copy, passes/transmission). A transmissive
+  // BLEND material stays in blendDraws (layered, without the transmission term).
+  std::vector<GpuDraw> transmissionDraws;
   std::vector<scene::Light> lights;
   std::vector<scene::Camera> cameras;
   scene::Bounds bounds;
@@ -101,9 +106,10 @@ class GpuScene {
   GpuSceneStatistics statistics;
   UploadTimings timings;
 
-  // Where a moving draw is: in blendDraws or opaqueDraws, at `index`.
+  // Where a moving draw is: in opaqueDraws, blendDraws or transmissionDraws, at `index`.
+  enum class DrawList : std::uint8_t { Opaque, Blend, Transmission };
   struct DrawReference {
-    bool blend = false;
+    DrawList list = DrawList::Opaque;
     std::uint32_t index = 0;
   };
   // Takes this frame's pose from `scene` (the CpuScene uploaded, posed since by its SceneAnimator): for every
@@ -116,6 +122,7 @@ class GpuScene {
   // skinning pass copies it into the frame slot's buffers when it records.
   void updateDeformation(const scene::DeformationFrame& frame);
   [[nodiscard]] std::span<const DrawReference> movingDraws() const { return movingDraws_; }
+  [[nodiscard]] std::vector<GpuDraw>& drawList(DrawList list);
   [[nodiscard]] bool hasMovingOpaqueDraws() const { return movingOpaqueDraws_; }
   // Advances with every updateTransforms(): whoever caches something derived from the draws' transforms
   // (the shadow cache, the visibility draw table) compares it with the version it saw.

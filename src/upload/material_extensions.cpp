@@ -25,10 +25,14 @@ shared::MaterialExtensionData toExtensionData(const scene::Material& material,
       .flags = (extensions.unlit ? shared::kExtensionUnlit : 0u) |
                (extensions.specular ? shared::kExtensionSpecular : 0u) |
                (extensions.clearcoat ? shared::kExtensionClearcoat : 0u) |
-               (extensions.sheen ? shared::kExtensionSheen : 0u),
+               (extensions.sheen ? shared::kExtensionSheen : 0u) |
+               (extensions.transmission ? shared::kExtensionTransmission : 0u) |
+               (extensions.transmission && extensions.volume ? shared::kExtensionVolume : 0u),
       .textureFlags = 0,
-      .padding0 = 0,
-      .padding1 = 0,
+      .transmissionFactor = extensions.transmissionFactor,
+      .thicknessFactor = extensions.volume ? extensions.thicknessFactor : 0.0f,
+      .attenuationColor = extensions.attenuationColor,
+      .attenuationDistance = extensions.attenuationDistance,
   };
   const auto slots = scene::extensionTextureSlots(material);
   for (std::size_t index = 0; index < slots.size(); ++index) {

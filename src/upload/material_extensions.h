@@ -1,5 +1,5 @@
 // The KHR_materials_* half of a material's GPU form: its MaterialExtensionData (shaders/shared/
-// material_extension_types.h) and the set-3 layout that holds it with the material's seven extension
+// material_extension_types.h) and the set-3 layout that holds it with the material's nine extension
 // textures. GpuScene::upload fills one entry and one set per material table entry.
 #pragma once
 

@@ -23,6 +23,10 @@ struct MaterialReference {
   std::string model;  // the stem of its references: the model's name, with its variant when it has one
   std::string asset;  // relative to ../shared/assets
   std::string variant;  // KHR_materials_variants: rendered with --variant NAME (empty: default materials)
+  // Rendered with the background off (RenderSettings::background): the models whose transmissive surfaces
+  // show what is behind them, which in these references (background 0) is black, also in the viewer's
+  // transmission copy. The other models see no background, so it does not matter for them.
+  bool blackBackground = false;
 };
 
 // The models whose extensions Salamander implements (README.md, "Material extensions").
@@ -39,6 +43,11 @@ inline const std::vector<MaterialReference>& materialReferences() {
       {"SheenChair", "materials/SheenChair/glTF/SheenChair.gltf"},
       {"SheenChair_peacock_velvet", "materials/SheenChair/glTF/SheenChair.gltf", "Peacock Velvet"},
       {"MaterialsVariantsShoe_beach", "materials/MaterialsVariantsShoe/glTF/MaterialsVariantsShoe.gltf", "beach"},
+      // KHR_materials_transmission (+ _volume, _ior): passes/scene_copy, passes/transmission.
+      {"TransmissionTest", "materials/TransmissionTest/glTF-Binary/TransmissionTest.glb", "", true},
+      {"TransmissionRoughnessTest", "materials/TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", "",
+       true},
+      {"AttenuationTest", "materials/AttenuationTest/glTF-Binary/AttenuationTest.glb", "", true},
   };
   return references;
 }

@@ -391,6 +391,18 @@ layered["materials"][0]["extensions"] = {
 }
 write("gltf", "material_extensions.gltf", json.dumps(layered, indent=1))
 
+# KHR_materials_transmission + _volume: factors and textures, the volume's values out of range (a negative
+# thickness, an attenuation colour above 1, a negative attenuation distance).
+glass = json.loads(json.dumps(textured))
+glass["extensionsUsed"] = ["KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_ior"]
+glass["materials"][0]["extensions"] = {
+    "KHR_materials_ior": {"ior": 1.45},
+    "KHR_materials_transmission": {"transmissionFactor": 0.9, "transmissionTexture": {"index": 0}},
+    "KHR_materials_volume": {"thicknessFactor": -0.5, "thicknessTexture": {"index": 0, "texCoord": 1},
+                             "attenuationColor": [1.5, 0.6, 0.3], "attenuationDistance": -1},
+}
+write("gltf", "transmission_volume.gltf", json.dumps(glass, indent=1))
+
 
 # A skinned triangle (JOINTS_0 unsigned byte, WEIGHTS_0 float, two joints with inverse bind matrices, the
 # second rotated by a LINEAR channel) and the same mesh drawn three times by EXT_mesh_gpu_instancing.

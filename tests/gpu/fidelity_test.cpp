@@ -493,8 +493,9 @@ TEST_P(MaterialFidelityTest, MatchesTheSampleViewer) {
                                                     {image->width, image->height}, {.sampleViewerFiltering = true},
                                                     std::nullopt, reference.variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
-    const output::ReadbackImage ours =
-        (*renderer)->render(view->camera, fidelity::referenceSettings(*view, tonemappers[kind]));
+    renderer::RenderSettings settings = fidelity::referenceSettings(*view, tonemappers[kind]);
+    settings.background = !reference.blackBackground;
+    const output::ReadbackImage ours = (*renderer)->render(view->camera, settings);
     metrics[kind] = fidelity::compareLinear(fidelity::decodeGamma(ours), fidelity::decodeGamma(*image), mask);
     metricsOf[kind] = &metrics[kind];
     const std::string stem = reference.model + fidelity::projectReferenceSuffix(kinds[kind]);

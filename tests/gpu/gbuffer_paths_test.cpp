@@ -64,7 +64,8 @@ class GBufferPathsTest : public GpuTest {
     std::vector<std::uint32_t> allViews(std::begin(views), std::end(views));
     if (extensionViews) {
       allViews.insert(allViews.end(), {shared::kViewClearcoat, shared::kViewClearcoatRoughness,
-                                       shared::kViewClearcoatNormal, shared::kViewSpecular});
+                                       shared::kViewClearcoatNormal, shared::kViewSpecular,
+                                       shared::kViewTransmission, shared::kViewThickness});
     }
     for (std::uint32_t view : allViews) {
       SCOPED_TRACE(name + ", view " + std::to_string(view));
@@ -130,6 +131,13 @@ TEST_F(GBufferPathsTest, ClearCoatTest) {
 }
 TEST_F(GBufferPathsTest, SpecularTest) {
   checkAsset("materials/SpecularTest/glTF-Binary/SpecularTest.glb", "specular_test", std::nullopt, true);
+}
+// KHR_materials_transmission / _volume: absent from either G-buffer, drawn over the scene copy of either.
+TEST_F(GBufferPathsTest, TransmissionTest) {
+  checkAsset("materials/TransmissionTest/glTF-Binary/TransmissionTest.glb", "transmission_test", std::nullopt, true);
+}
+TEST_F(GBufferPathsTest, AttenuationTest) {
+  checkAsset("materials/AttenuationTest/glTF-Binary/AttenuationTest.glb", "attenuation_test", std::nullopt, true);
 }
 TEST_F(GBufferPathsTest, UnlitTest) {
   checkAsset("materials/UnlitTest/glTF-Binary/UnlitTest.glb", "unlit_test", std::nullopt, true);

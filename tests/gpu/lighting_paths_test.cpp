@@ -133,6 +133,58 @@ TEST_F(LightingPathsTest, MaterialExtensionsGiveTheSameImageOnBothPaths) {
               difference[0] / pixels, difference[1] / pixels, difference[2] / pixels, fromPlain / (pixels * 3.0));
 }
 
+// KHR_materials_transmission / _volume on the sphere grid (thin-walled on every other sphere, a 0.6 m
+// volume with a blue attenuation on the rest, ior 1.5), with the sun, shadows and the 64 extra lights:
+// the scene copy is made from either lighting path's image (the compute path writes the background
+// itself), so both paths give the same image.
+TEST_F(LightingPathsTest, TransmissionGivesTheSameImageOnBothPaths) {
+  scene::CpuScene scene = scene::makeDefaultScene();
+  std::size_t transmissive = 0;
+  for (std::size_t index = 0; index < scene.materials.size(); ++index) {
+    if (scene.materials[index].name.rfind("sphere", 0) != 0) continue;
+    scene::MaterialExtensions& extensions = scene.materials[index].extensions;
+    extensions.transmission = true;
+    extensions.transmissionFactor = 1.0f;
+    if (index % 2 == 0) {
+      extensions.volume = true;
+      extensions.thicknessFactor = 0.6f;
+      extensions.attenuationColor = glm::vec3(0.3f, 0.5f, 0.9f);
+      extensions.attenuationDistance = 0.5f;
+    }
+    ++transmissive;
+  }
+  ASSERT_GT(transmissive, 0u);
+  TestRender render = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);
+  ASSERT_TRUE(render.session);
+  render.session->renderer().setExtraLights(kExtraLights, 1);
+  const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+  auto renderPath = [&](renderer::LightingPath path) {
+    renderer::RenderSettings settings;
+    settings.exposureEv = -2.0f;
+    settings.lighting = path;
+    return render.session->render(2, camera, settings);
+  };
+  const output::ReadbackImage fragment = renderPath(renderer::LightingPath::Fragment);
+  const output::ReadbackImage compute = renderPath(renderer::LightingPath::Compute);
+  const output::ReadbackImage plain = renderWith(renderer::LightingPath::Fragment);
+  saveForInspection(fragment, "lighting_paths_transmission_fragment");
+  saveForInspection(compute, "lighting_paths_transmission_compute");
+  double difference[3] = {0.0, 0.0, 0.0};
+  double fromPlain = 0.0;
+  for (std::size_t index = 0; index < fragment.rgba8.size(); ++index) {
+    if (index % 4 == 3) continue;
+    difference[index % 4] += std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index]));
+    fromPlain += std::abs(int(fragment.rgba8[index]) - int(plain.rgba8[index]));
+  }
+  const double pixels = double(kExtent.width) * kExtent.height;
+  for (int channel = 0; channel < 3; ++channel) {
+    EXPECT_LT(difference[channel] / pixels, 1.0) << "channel " << channel << ": mean |fragment - compute| in 1/255";
+  }
+  EXPECT_GT(fromPlain / (pixels * 3.0), 1.0) << "transmission should change the image";
+  std::printf("transmission: mean |fragment - compute| (1/255): %.4f %.4f %.4f; from the plain scene %.2f\n",
+              difference[0] / pixels, difference[1] / pixels, difference[2] / pixels, fromPlain / (pixels * 3.0));
+}
+
 // The background: the fragment path's skybox pass and the compute path's own background writes
 // (lib/background.glsl) show the same sky, with the plain view ray and with the Sample Viewer's projection.
 TEST_F(LightingPathsTest, BothPathsShowTheSameBackground) {

@@ -171,6 +171,26 @@ TEST_F(SynchronizationValidationTest, MaterialExtensions) {
   renderEveryVariant(scene, {96, 64}, VK_FORMAT_R8G8B8A8_SRGB);
 }
 
+TEST_F(SynchronizationValidationTest, Transmission) {
+  // KHR_materials_transmission / _volume: the scene copy's compute chain (one graph resource per level), the
+  // transmission pass sampling every level and writing the depth, then forward blend, in every variant and
+  // after a resize (the copy reallocated at odd sizes).
+  scene::CpuScene scene = scene::makeDefaultScene();
+  for (std::size_t index = 0; index < scene.materials.size(); ++index) {
+    scene::Material& material = scene.materials[index];
+    if (index % 3 != 1) continue;
+    material.extensions.transmission = true;
+    material.extensions.transmissionFactor = 1.0f;
+    material.extensions.volume = index % 2 == 0;
+    material.extensions.thicknessFactor = 0.5f;
+    material.extensions.clearcoat = index % 5 == 0;
+    material.extensions.clearcoatFactor = 1.0f;
+  }
+  scene.materials.back().alphaMode = scene::AlphaMode::Blend;  // forward blend after the transmission pass
+  scene.materials.back().baseColorFactor.a = 0.5f;
+  renderEveryVariant(scene, {96, 64}, VK_FORMAT_R8G8B8A8_SRGB);
+}
+
 TEST_F(SynchronizationValidationTest, Sponza) {
   // Many draws, textures and materials.
   renderAsset("Sponza/glTF-Draco-decoded/Sponza.gltf", {96, 64});

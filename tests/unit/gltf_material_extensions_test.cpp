@@ -56,7 +56,8 @@ std::string allWarnings(const CpuScene& scene) {
 
 TEST(GltfMaterialExtensions, AreImplemented) {
   for (const char* name : {"KHR_materials_unlit", "KHR_materials_ior", "KHR_materials_specular",
-                           "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_variants"}) {
+                           "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_variants",
+                           "KHR_materials_transmission", "KHR_materials_volume"}) {
     EXPECT_NE(findGltfExtension(name), nullptr) << name;
   }
 }
@@ -176,6 +177,99 @@ TEST(GltfMaterialExtensions, AnOverflowingFactorFails) {
   auto scene = loadGltf(writeTriangle(directory, extensions, "overflow.gltf"), uncached());
   ASSERT_FALSE(scene.ok());
   SALAMANDER_EXPECT_CONTAINS(scene.error().message, "overflow.gltf");
+  SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated': a factor is not finite");
+}
+
+// --- KHR_materials_transmission and KHR_materials_volume
+
+TEST(GltfMaterialExtensions, TransmissionAndVolumeAreRead) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({
+    "KHR_materials_transmission": {"transmissionFactor": 0.75, "transmissionTexture": {"index": 0}},
+    "KHR_materials_volume": {"thicknessFactor": 2.5, "thicknessTexture": {"index": 0, "texCoord": 1},
+                             "attenuationColor": [0.5, 0.25, 1.0], "attenuationDistance": 0.125}
+  })");
+  auto scene = loadGltf(writeTriangle(directory, extensions), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_TRUE(e.transmission);
+  EXPECT_TRUE(e.volume);
+  EXPECT_TRUE(e.any()) << "a transmissive material is drawn by the transmission pass";
+  EXPECT_FLOAT_EQ(e.transmissionFactor, 0.75f);
+  EXPECT_EQ(e.transmissionTexture.texture, 0);
+  EXPECT_FLOAT_EQ(e.thicknessFactor, 2.5f);
+  EXPECT_EQ(e.thicknessTexture.texture, 0);
+  EXPECT_EQ(e.thicknessTexture.texCoord, 1);
+  EXPECT_FLOAT_EQ(e.attenuationColor.g, 0.25f);
+  EXPECT_FLOAT_EQ(e.attenuationDistance, 0.125f);
+}
+
+TEST(GltfMaterialExtensions, TransmissionDefaultsAreTheSpecifications) {
+  // transmissionFactor 0, thicknessFactor 0 (thin-walled), attenuationColor white, attenuationDistance
+  // infinity (stored as 0: no attenuation).
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({"KHR_materials_transmission": {}, "KHR_materials_volume": {}})");
+  auto scene = loadGltf(writeTriangle(directory, extensions), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_TRUE(e.transmission);
+  EXPECT_FLOAT_EQ(e.transmissionFactor, 0.0f);
+  EXPECT_FLOAT_EQ(e.thicknessFactor, 0.0f);
+  EXPECT_FLOAT_EQ(e.attenuationColor.b, 1.0f);
+  EXPECT_FLOAT_EQ(e.attenuationDistance, 0.0f);
+  EXPECT_TRUE(scene->warnings.empty() || allWarnings(*scene).find("transmission") == std::string::npos)
+      << allWarnings(*scene);
+}
+
+TEST(GltfMaterialExtensions, OutOfRangeTransmissionAndVolumeAreClampedWithAWarning) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({
+    "KHR_materials_transmission": {"transmissionFactor": 1.5},
+    "KHR_materials_volume": {"thicknessFactor": -2.0, "attenuationColor": [1.5, -0.5, 0.5],
+                             "attenuationDistance": -1.0}
+  })");
+  auto scene = loadGltf(writeTriangle(directory, extensions, "glass.gltf"), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_FLOAT_EQ(e.transmissionFactor, 1.0f);
+  EXPECT_FLOAT_EQ(e.thicknessFactor, 0.0f);
+  EXPECT_FLOAT_EQ(e.attenuationColor.r, 1.0f);
+  EXPECT_FLOAT_EQ(e.attenuationColor.g, 0.0f);
+  EXPECT_FLOAT_EQ(e.attenuationDistance, 0.0f) << "not above 0: no attenuation";
+  const std::string warnings = allWarnings(*scene);
+  SALAMANDER_EXPECT_CONTAINS(warnings, "glass.gltf");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "material 0 'coated': transmissionFactor 1.5 is out of range [0, 1]; using 1");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "thicknessFactor -2 is out of range [0, inf]; using 0");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "attenuationColor -0.5 is out of range [0, 1]; using 0");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "attenuationDistance -1 is not above 0");
+}
+
+TEST(GltfMaterialExtensions, VolumeWithoutTransmissionWarns) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  auto scene = loadGltf(writeTriangle(directory, Json::parse(R"({"KHR_materials_volume": {"thicknessFactor": 1}})")),
+                        uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FALSE(scene->materials[0].extensions.any()) << "volume alone changes nothing";
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "KHR_materials_volume without KHR_materials_transmission");
+}
+
+TEST(GltfMaterialExtensions, ATransmissionOrThicknessTextureBeyondTheTexturesFails) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  for (const char* text : {R"({"KHR_materials_transmission": {"transmissionTexture": {"index": 3}}})",
+                           R"({"KHR_materials_transmission": {}, "KHR_materials_volume": {"thicknessTexture": {"index": 3}}})"}) {
+    auto scene = loadGltf(writeTriangle(directory, Json::parse(text), "beyond.gltf"), uncached());
+    ASSERT_FALSE(scene.ok()) << text;
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "beyond.gltf");
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "texture 3 does not exist (1 textures)");
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated'");
+  }
+}
+
+TEST(GltfMaterialExtensions, AnOverflowingThicknessFails) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({"KHR_materials_transmission": {}, "KHR_materials_volume": {"thicknessFactor": 1e39}})");
+  auto scene = loadGltf(writeTriangle(directory, extensions, "overflow.gltf"), uncached());
+  ASSERT_FALSE(scene.ok());
   SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated': a factor is not finite");
 }
 

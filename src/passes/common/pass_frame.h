@@ -29,6 +29,8 @@ struct PassFrame {
   std::vector<const upload::GpuDraw*> opaqueDraws;  // OPAQUE + MASK, frustum-culled, front to back
   std::vector<const upload::GpuDraw*> blendDraws;   // BLEND, back to front
   std::vector<const upload::GpuDraw*> extensionDraws;  // the opaqueDraws with GpuDraw::shadingExtensions
+  // GpuScene::transmissionDraws, frustum-culled, front to back: empty = no scene copy this frame.
+  std::vector<const upload::GpuDraw*> transmissionDraws;
   std::vector<std::vector<const upload::GpuDraw*>> cascadeDraws;  // shadow casters per cascade
   std::uint32_t cascadesToRender = 0;  // bit i: cascade i is rendered this frame, the others keep their layer
   // The scene's vertex buffer when the skinning pass posed vertices in it this frame (passes/skinning),

@@ -29,7 +29,8 @@ void main() {
   vec3 color;
   if (frame.debugView == kViewFinal) {
     color = shadeLayeredSurface(surface, v, 0u, frame.lightCount);
-  } else if (frame.debugView >= kViewClearcoat && frame.debugView <= kViewSheenRoughness) {
+  } else if ((frame.debugView >= kViewClearcoat && frame.debugView <= kViewSheenRoughness) ||
+             frame.debugView == kViewTransmission || frame.debugView == kViewThickness) {
     color = layeredDebugColor(surface);
   } else {
     color = baseColor.rgb;  // as forward.frag shows the other views
