@@ -53,6 +53,7 @@ struct LayeredSurface {
   vec3 attenuationColor;
   float attenuationDistance;  // 0: infinity
   float ior;
+  float dispersion;        // KHR_materials_dispersion (0: none)
   vec3 transmissionRay;    // world-space refracted ray through the thickness (lib/transmission.glsl)
   vec3 transmittedLight;   // the refracted view of the scene behind, already weighted (lib/transmission.glsl)
 };
@@ -150,6 +151,7 @@ LayeredSurface layeredSurface(MaterialData material, MaterialExtensionData exten
   }
 
   surface.ior = extensions.ior;
+  surface.dispersion = extensions.dispersion;
   surface.transmission = 0.0;
   surface.thickness = 0.0;
   surface.attenuationColor = extensions.attenuationColor;

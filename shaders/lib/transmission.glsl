@@ -5,6 +5,7 @@
 // draws) and sampled at a level that grows with the roughness the refraction sees (iorRoughness); the
 // sample is attenuated by Beer-Lambert over the path, weighted by 1 - the split-sum specular reflectance
 // and tinted by the base colour. Thin-walled surfaces (thickness 0) sample the copy at their own pixel.
+// KHR_materials_dispersion splits the ray in three, one ior per colour channel.
 // Fragment shaders only; needs lib/layered_material.glsl; declares set 4 (shared/transmission_types.h).
 #ifndef SALAMANDER_TRANSMISSION_GLSL
 #define SALAMANDER_TRANSMISSION_GLSL
@@ -34,11 +35,25 @@ vec3 sceneCopySample(vec2 uv, float roughness, float ior) {
 void applyTransmission(inout LayeredSurface surface, vec3 v, mat4 model) {
   if (surface.transmission <= 0.0) return;
   vec3 n = surface.base.normal;
-  surface.transmissionRay = volumeTransmissionRay(n, v, surface.thickness, surface.ior, model);
-  vec4 clip = frame.viewProjection * vec4(surface.base.position + surface.transmissionRay, 1.0);
-  vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-  vec3 transmitted = sceneCopySample(uv, surface.base.roughness, surface.ior) *
-                     volumeAttenuation(surface, length(surface.transmissionRay));
+  vec3 transmitted;
+  if (surface.dispersion > 0.0) {
+    // KHR_materials_dispersion, as the viewer: red, green and blue refract with the iors ior -+ half the
+    // spread (ior - 1) * 0.025 * dispersion around it, each its own ray into the copy, its own channel; the
+    // attenuation takes the blue ray's length (the viewer's last).
+    float halfSpread = (surface.ior - 1.0) * 0.025 * surface.dispersion;
+    vec3 iors = vec3(surface.ior - halfSpread, surface.ior, surface.ior + halfSpread);
+    for (int channel = 0; channel < 3; ++channel) {
+      surface.transmissionRay = volumeTransmissionRay(n, v, surface.thickness, iors[channel], model);
+      vec4 clip = frame.viewProjection * vec4(surface.base.position + surface.transmissionRay, 1.0);
+      transmitted[channel] =
+          sceneCopySample(clip.xy / clip.w * 0.5 + 0.5, surface.base.roughness, iors[channel])[channel];
+    }
+  } else {
+    surface.transmissionRay = volumeTransmissionRay(n, v, surface.thickness, surface.ior, model);
+    vec4 clip = frame.viewProjection * vec4(surface.base.position + surface.transmissionRay, 1.0);
+    transmitted = sceneCopySample(clip.xy / clip.w * 0.5 + 0.5, surface.base.roughness, surface.ior);
+  }
+  transmitted *= volumeAttenuation(surface, length(surface.transmissionRay));
   float NdotV = clamp(dot(n, v), 0.0, 1.0);
   vec2 fab = texture(brdfLut, clamp(vec2(NdotV, surface.base.roughness), 0.0, 1.0)).rg;
   vec3 reflectance = surface.f0Dielectric * fab.x + fab.y;  // F90 = 1, as the viewer's getIBLVolumeRefraction

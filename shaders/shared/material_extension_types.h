@@ -64,14 +64,19 @@ struct MaterialExtensionData {
   float thicknessFactor;     // KHR_materials_volume, object-space units (0: thin-walled)
   vec3 attenuationColor;     // KHR_materials_volume: the colour white light takes after attenuationDistance
   float attenuationDistance; // 0: infinity (no attenuation)
+  float dispersion;          // KHR_materials_dispersion: 20 / Abbe number (0: none; only with volume)
+  uint padding0;
+  uint padding1;
+  uint padding2;
   TextureTransform transforms[9];  // per texture, binding - 1
 };
-SHARED_CHECK(MaterialExtensionData, 80 + 9 * 32);
+SHARED_CHECK(MaterialExtensionData, 96 + 9 * 32);
 SHARED_OFFSET(MaterialExtensionData, ior, 32);
 SHARED_OFFSET(MaterialExtensionData, flags, 48);
 SHARED_OFFSET(MaterialExtensionData, transmissionFactor, 56);
 SHARED_OFFSET(MaterialExtensionData, attenuationColor, 64);
-SHARED_OFFSET(MaterialExtensionData, transforms, 80);
+SHARED_OFFSET(MaterialExtensionData, dispersion, 80);
+SHARED_OFFSET(MaterialExtensionData, transforms, 96);
 
 SHARED_END
 

@@ -150,6 +150,9 @@ struct MaterialExtensions {
   TextureSlot thicknessTexture;           // G channel
   glm::vec3 attenuationColor{1.0f};       // [0, 1]
   float attenuationDistance = 0.0f;       // > 0; 0 stands for the specification's default, infinity
+  // KHR_materials_dispersion (meaningful with volume): the Abbe-number-based spread of the ior over the
+  // colour channels, 20 / Abbe number; 0: none.
+  float dispersion = 0.0f;                // >= 0
   [[nodiscard]] bool any() const { return unlit || specular || clearcoat || sheen || transmission; }
 };
 

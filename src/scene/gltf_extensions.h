@@ -50,6 +50,8 @@ inline constexpr std::array kGltfExtensions = {
     GltfExtension{"KHR_materials_volume", GltfExtensionSupport::Implemented,
                   "thickness (factor, texture) and Beer-Lambert attenuation along the refracted ray "
                   "(passes/transmission)"},
+    GltfExtension{"KHR_materials_dispersion", GltfExtensionSupport::Implemented,
+                  "the ior spread over the colour channels of the refracted ray (passes/transmission)"},
     GltfExtension{"KHR_materials_variants", GltfExtensionSupport::Implemented,
                   "material variants: --variant NAME gives the primitives that variant's materials, else the "
                   "defaults (scene/gltf_variants.cpp)"},

@@ -151,7 +151,8 @@ class MaterialConverter {
                              material.extensions.sheenColorFactor.b, material.extensions.sheenRoughnessFactor,
                              material.extensions.transmissionFactor, material.extensions.thicknessFactor,
                              material.extensions.attenuationColor.r, material.extensions.attenuationColor.g,
-                             material.extensions.attenuationColor.b, material.extensions.attenuationDistance};
+                             material.extensions.attenuationColor.b, material.extensions.attenuationDistance,
+                             material.extensions.dispersion};
     for (const float factor : factors) {
       if (!finite(factor)) return makeError("{}: a factor is not finite (or overflows a float)", what_);
     }
@@ -192,7 +193,7 @@ class MaterialConverter {
             clamped(value.b, 0.0f, maximum, key)};
   }
 
-  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission and _volume: factors clamped to
+  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission, _volume and _dispersion: factors clamped to
   // their ranges (with a warning), textures checked like the core slots (an index out of range fails the load).
   Status readShadingExtensions(const tinygltf::Material& source, MaterialExtensions& out) {
     if (extension(source.extensions, "KHR_materials_unlit") != nullptr) out.unlit = true;
@@ -246,6 +247,12 @@ class MaterialConverter {
       }
       if (!out.transmission) {
         warnings_.add(fmt::format("{}: KHR_materials_volume without KHR_materials_transmission has no effect", what_));
+      }
+    }
+    if (const tinygltf::Value* dispersion = extension(source.extensions, "KHR_materials_dispersion")) {
+      out.dispersion = factor(*dispersion, "dispersion", 0.0f, 0.0f, kUnbounded);
+      if (!out.volume) {
+        warnings_.add(fmt::format("{}: KHR_materials_dispersion without KHR_materials_volume has no effect", what_));
       }
     }
     return success();

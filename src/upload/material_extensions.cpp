@@ -33,6 +33,10 @@ shared::MaterialExtensionData toExtensionData(const scene::Material& material,
       .thicknessFactor = extensions.volume ? extensions.thicknessFactor : 0.0f,
       .attenuationColor = extensions.attenuationColor,
       .attenuationDistance = extensions.attenuationDistance,
+      .dispersion = extensions.volume ? extensions.dispersion : 0.0f,
+      .padding0 = 0,
+      .padding1 = 0,
+      .padding2 = 0,
   };
   const auto slots = scene::extensionTextureSlots(material);
   for (std::size_t index = 0; index < slots.size(); ++index) {

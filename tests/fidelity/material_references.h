@@ -21,7 +21,7 @@ namespace salamander::fidelity {
 
 struct MaterialReference {
   std::string model;  // the stem of its references: the model's name, with its variant when it has one
-  std::string asset;  // relative to ../shared/assets
+  std::string asset;  // relative to ../shared/assets, or to the repository when it starts with tests/
   std::string variant;  // KHR_materials_variants: rendered with --variant NAME (empty: default materials)
   // Rendered with the background off (RenderSettings::background): the models whose transmissive surfaces
   // show what is behind them, which in these references (background 0) is black, also in the viewer's
@@ -48,6 +48,9 @@ inline const std::vector<MaterialReference>& materialReferences() {
       {"TransmissionRoughnessTest", "materials/TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", "",
        true},
       {"AttenuationTest", "materials/AttenuationTest/glTF-Binary/AttenuationTest.glb", "", true},
+      // KHR_materials_dispersion: ../shared has no model with it (its README), so tests/data has one, made by
+      // tests/data/make_dispersion_test.py (three glass spheres, dispersion 0, 8, 20, before an unlit colour-ramp backdrop).
+      {"DispersionTest", "tests/data/DispersionTest.glb", "", true},
   };
   return references;
 }
@@ -58,7 +61,13 @@ inline Result<ReferenceView> readMaterialReference(const std::filesystem::path& 
                                                    const std::filesystem::path& sharedDirectory,
                                                    const MaterialReference& reference, ReferenceKind kind) {
   const std::string stem = reference.model + projectReferenceSuffix(kind);
+  const bool inRepository = reference.asset.starts_with("tests/");
   auto view = readReferenceJson(folder, stem, [&](const std::filesystem::path& relative) {
+    if (inRepository) {  // the .json names it relative to the repository (folder is tests/reference/materials)
+      return relative == std::filesystem::path(reference.asset) ? folder.parent_path().parent_path().parent_path() /
+                                                                      reference.asset
+                                                                : std::filesystem::path{};
+    }
     return relative == std::filesystem::path("shared/assets") / reference.asset
                ? sharedDirectory / "assets" / reference.asset
                : std::filesystem::path{};

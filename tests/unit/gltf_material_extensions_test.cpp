@@ -57,7 +57,7 @@ std::string allWarnings(const CpuScene& scene) {
 TEST(GltfMaterialExtensions, AreImplemented) {
   for (const char* name : {"KHR_materials_unlit", "KHR_materials_ior", "KHR_materials_specular",
                            "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_variants",
-                           "KHR_materials_transmission", "KHR_materials_volume"}) {
+                           "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_dispersion"}) {
     EXPECT_NE(findGltfExtension(name), nullptr) << name;
   }
 }
@@ -271,6 +271,22 @@ TEST(GltfMaterialExtensions, AnOverflowingThicknessFails) {
   auto scene = loadGltf(writeTriangle(directory, extensions, "overflow.gltf"), uncached());
   ASSERT_FALSE(scene.ok());
   SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated': a factor is not finite");
+}
+
+TEST(GltfMaterialExtensions, DispersionIsReadAndANegativeOneClamped) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json good = Json::parse(R"({"KHR_materials_transmission": {}, "KHR_materials_volume": {"thicknessFactor": 1},
+                                    "KHR_materials_dispersion": {"dispersion": 0.75}})");
+  auto scene = loadGltf(writeTriangle(directory, good), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FLOAT_EQ(scene->materials[0].extensions.dispersion, 0.75f);
+  const Json negative = Json::parse(R"({"KHR_materials_transmission": {}, "KHR_materials_dispersion": {"dispersion": -3}})");
+  scene = loadGltf(writeTriangle(directory, negative, "prism.gltf"), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FLOAT_EQ(scene->materials[0].extensions.dispersion, 0.0f);
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "prism.gltf");
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "dispersion -3 is out of range [0, inf]; using 0");
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "KHR_materials_dispersion without KHR_materials_volume");
 }
 
 // --- KHR_materials_variants
