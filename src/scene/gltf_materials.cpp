@@ -193,8 +193,9 @@ class MaterialConverter {
             clamped(value.b, 0.0f, maximum, key)};
   }
 
-  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission, _volume and _dispersion: factors clamped to
-  // their ranges (with a warning), textures checked like the core slots (an index out of range fails the load).
+  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission, _volume and _dispersion: factors
+  // clamped to their ranges (with a warning), textures checked like the core slots (an index out of range fails
+  // the load).
   Status readShadingExtensions(const tinygltf::Material& source, MaterialExtensions& out) {
     if (extension(source.extensions, "KHR_materials_unlit") != nullptr) out.unlit = true;
     if (const tinygltf::Value* ior = extension(source.extensions, "KHR_materials_ior")) {

@@ -41,7 +41,8 @@ struct GpuDraw {
   // The material uses a KHR_materials_* shading extension (scene::MaterialExtensions::any): after the deferred
   // lighting, the forward materials pass redraws it with the layered material (passes/forward_materials).
   bool shadingExtensions = false;
-  std::uint32_t drawIndex = 0;  // position in its list (opaqueDraws, blendDraws or transmissionDraws): the visibility buffer's draw id
+  // Position in its list (opaqueDraws, blendDraws or transmissionDraws): the visibility buffer's draw id.
+  std::uint32_t drawIndex = 0;
 };
 
 struct UploadTimings {

@@ -49,7 +49,8 @@ inline const std::vector<MaterialReference>& materialReferences() {
        true},
       {"AttenuationTest", "materials/AttenuationTest/glTF-Binary/AttenuationTest.glb", "", true},
       // KHR_materials_dispersion: ../shared has no model with it (its README), so tests/data has one, made by
-      // tests/data/make_dispersion_test.py (three glass spheres, dispersion 0, 8, 20, before an unlit colour-ramp backdrop).
+      // tests/data/make_dispersion_test.py (three glass spheres, dispersion 0, 8, 20, before an unlit
+      // colour-ramp backdrop).
       {"DispersionTest", "tests/data/DispersionTest.glb", "", true},
   };
   return references;

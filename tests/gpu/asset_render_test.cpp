@@ -153,7 +153,8 @@ TEST_P(AssetRenderTest, RendersTheModel) {
   for (const scene::MeshInstance& instance : scene.instances) {
     expectedDraws += scene.meshes.at(static_cast<std::size_t>(instance.mesh)).primitives.size();
   }
-  EXPECT_EQ(gpuScene.opaqueDraws.size() + gpuScene.blendDraws.size() + gpuScene.transmissionDraws.size(), expectedDraws);
+  EXPECT_EQ(gpuScene.opaqueDraws.size() + gpuScene.blendDraws.size() + gpuScene.transmissionDraws.size(),
+            expectedDraws);
   EXPECT_EQ(gpuScene.statistics.triangles, scene.triangleCount());
   EXPECT_EQ(gpuScene.statistics.primitives, scene.primitiveCount());
   EXPECT_EQ(gpuScene.statistics.materials, scene.materials.size());
