@@ -39,6 +39,11 @@ SHARED_CONST(uint, kViewMeshlets, 19u);
 // The motion vectors (passes/motion_vectors, shared/temporal_types.h): red = 0.5 + x / 16 px, green =
 // 0.5 + y / 16 px, blue 0.5; no motion is mid-grey.
 SHARED_CONST(uint, kViewMotion, 20u);
+// KHR_materials_transmission / _volume (passes/transmission): the transmission factor (texture included) and
+// the volume thickness (factor * texture G, in the mesh's object units; 0 for thin-walled surfaces), on
+// every transmissive surface; other surfaces show 0.
+SHARED_CONST(uint, kViewTransmission, 21u);
+SHARED_CONST(uint, kViewThickness, 22u);
 
 // Tone mappers (FrameUniforms::tonemapper).
 SHARED_CONST(uint, kTonemapNone, 0u);
@@ -59,6 +64,9 @@ SHARED_CONST(uint, kFlagOctahedralNormals, 64u);  // G-buffer normal encoding (l
 SHARED_CONST(uint, kFlagAmbientOcclusion, 128u);
 // The tone map takes its exposure from ExposureState (passes/exposure) instead of environment.w.
 SHARED_CONST(uint, kFlagAutoExposure, 256u);
+// The background is black instead of the environment (RenderSettings::background off: the Sample Viewer's
+// references made with --background 0, which its transmission copy sees as well).
+SHARED_CONST(uint, kFlagBlackBackground, 512u);
 
 struct FrameUniforms {
   mat4 view;

@@ -5,11 +5,14 @@
 namespace salamander::renderer {
 
 namespace {
-constexpr std::array<const char*, 21> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
+constexpr std::array<const char*, 23> kViewNames = {"final",  "albedo",   "normal", "roughness",       "metallic",
                                                     "depth",  "position", "ao",     "emissive",        "shadow-cascades",
                                                     "irradiance", "light-count", "clearcoat", "clearcoat-roughness",
                                                     "clearcoat-normal", "specular", "sheen", "sheen-roughness", "ssao",
-                                                    "meshlets", "motion"};
+                                                    "meshlets", "motion",
+                                                    // KHR_materials_transmission / _volume (kViewTransmission ..)
+                                                    "transmission", "thickness"};
+static_assert(kViewNames.size() == shared::kViewThickness + 1, "a name for every debug view; kViewThickness is the last");
 constexpr std::array<const char*, 5> kTonemapperNames = {"none", "aces", "khronos-pbr-neutral", "agx", "reinhard"};
 
 template <std::size_t N>

@@ -24,7 +24,8 @@ enum class KeyAction {
   Quit,
 };
 
-inline constexpr std::uint32_t kDebugViewCount = 21;   // renderer::debugViewName(0 .. 20)
+// renderer::debugViewName(0 .. kViewThickness): kViewThickness is the last view (shared/frame_types.h).
+inline constexpr std::uint32_t kDebugViewCount = shared::kViewThickness + 1;
 inline constexpr std::uint32_t kTonemapperCount = 5;   // renderer::tonemapperName(0 .. 4)
 
 // `key` and `mods` are GLFW_KEY_* and GLFW_MOD_* values.
