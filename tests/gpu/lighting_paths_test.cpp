@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "renderer/camera.h"
 #include "scene/default_scene.h"
@@ -45,6 +47,42 @@ class LightingPathsTest : public GpuTest {
     settings.lighting = path;
     settings.debugView = debugView;
     return render_.session->render(2, camera_, settings);
+  }
+
+  // `scene` (the built-in scene with changed materials) rendered by both lighting paths, with the sun,
+  // shadows and the extra lights: the two images agree (mean < 1/255 a channel) and differ from the plain
+  // scene's (mean > 1/255), so the change is seen by both. `tag` names the saved images and the output line.
+  void expectBothPathsAgreeAndDifferFromThePlainScene(const scene::CpuScene& scene, const std::string& tag) {
+    TestRender render = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);
+    ASSERT_TRUE(render.session);
+    render.session->renderer().setExtraLights(kExtraLights, 1);
+    const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
+    auto renderPath = [&](renderer::LightingPath path) {
+      renderer::RenderSettings settings;
+      settings.exposureEv = -2.0f;
+      settings.lighting = path;
+      return render.session->render(2, camera, settings);
+    };
+    const output::ReadbackImage fragment = renderPath(renderer::LightingPath::Fragment);
+    const output::ReadbackImage compute = renderPath(renderer::LightingPath::Compute);
+    const output::ReadbackImage plain = renderWith(renderer::LightingPath::Fragment);
+    saveForInspection(fragment, "lighting_paths_" + tag + "_fragment");
+    saveForInspection(compute, "lighting_paths_" + tag + "_compute");
+    double difference[3] = {0.0, 0.0, 0.0};
+    double fromPlain = 0.0;
+    for (std::size_t index = 0; index < fragment.rgba8.size(); ++index) {
+      if (index % 4 == 3) continue;
+      difference[index % 4] += std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index]));
+      fromPlain += std::abs(int(fragment.rgba8[index]) - int(plain.rgba8[index]));
+    }
+    const double pixels = double(kExtent.width) * kExtent.height;
+    for (int channel = 0; channel < 3; ++channel) {
+      EXPECT_LT(difference[channel] / pixels, 1.0) << tag << ", channel " << channel
+                                                   << ": mean |fragment - compute| in 1/255";
+    }
+    EXPECT_GT(fromPlain / (pixels * 3.0), 1.0) << tag << " should change the image";
+    std::printf("%s: mean |fragment - compute| (1/255): %.4f %.4f %.4f; from the plain scene %.2f\n", tag.c_str(),
+                difference[0] / pixels, difference[1] / pixels, difference[2] / pixels, fromPlain / (pixels * 3.0));
   }
 
   scene::CpuScene scene_;
@@ -102,35 +140,7 @@ TEST_F(LightingPathsTest, MaterialExtensionsGiveTheSameImageOnBothPaths) {
       scene.materials[index].baseColorFactor.a = 0.6f;
     }
   }
-  TestRender render = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);
-  ASSERT_TRUE(render.session);
-  render.session->renderer().setExtraLights(kExtraLights, 1);
-  const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
-  auto renderPath = [&](renderer::LightingPath path) {
-    renderer::RenderSettings settings;
-    settings.exposureEv = -2.0f;
-    settings.lighting = path;
-    return render.session->render(2, camera, settings);
-  };
-  const output::ReadbackImage fragment = renderPath(renderer::LightingPath::Fragment);
-  const output::ReadbackImage compute = renderPath(renderer::LightingPath::Compute);
-  const output::ReadbackImage plain = renderWith(renderer::LightingPath::Fragment);
-  saveForInspection(fragment, "lighting_paths_extensions_fragment");
-  saveForInspection(compute, "lighting_paths_extensions_compute");
-  double difference[3] = {0.0, 0.0, 0.0};
-  double fromPlain = 0.0;
-  for (std::size_t index = 0; index < fragment.rgba8.size(); ++index) {
-    if (index % 4 == 3) continue;
-    difference[index % 4] += std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index]));
-    fromPlain += std::abs(int(fragment.rgba8[index]) - int(plain.rgba8[index]));
-  }
-  const double pixels = double(kExtent.width) * kExtent.height;
-  for (int channel = 0; channel < 3; ++channel) {
-    EXPECT_LT(difference[channel] / pixels, 1.0) << "channel " << channel << ": mean |fragment - compute| in 1/255";
-  }
-  EXPECT_GT(fromPlain / (pixels * 3.0), 1.0) << "the layers should change the image";
-  std::printf("extensions: mean |fragment - compute| (1/255): %.4f %.4f %.4f; from the plain scene %.2f\n",
-              difference[0] / pixels, difference[1] / pixels, difference[2] / pixels, fromPlain / (pixels * 3.0));
+  expectBothPathsAgreeAndDifferFromThePlainScene(scene, "extensions");
 }
 
 // KHR_materials_transmission / _volume on the sphere grid (thin-walled on every other sphere, a 0.6 m
@@ -154,35 +164,7 @@ TEST_F(LightingPathsTest, TransmissionGivesTheSameImageOnBothPaths) {
     ++transmissive;
   }
   ASSERT_GT(transmissive, 0u);
-  TestRender render = prepareRender(context(), scene, testSky(), kExtent, VK_FORMAT_R8G8B8A8_SRGB);
-  ASSERT_TRUE(render.session);
-  render.session->renderer().setExtraLights(kExtraLights, 1);
-  const renderer::CameraState camera = renderer::fromSceneCamera(scene.cameras.front(), scene.bounds);
-  auto renderPath = [&](renderer::LightingPath path) {
-    renderer::RenderSettings settings;
-    settings.exposureEv = -2.0f;
-    settings.lighting = path;
-    return render.session->render(2, camera, settings);
-  };
-  const output::ReadbackImage fragment = renderPath(renderer::LightingPath::Fragment);
-  const output::ReadbackImage compute = renderPath(renderer::LightingPath::Compute);
-  const output::ReadbackImage plain = renderWith(renderer::LightingPath::Fragment);
-  saveForInspection(fragment, "lighting_paths_transmission_fragment");
-  saveForInspection(compute, "lighting_paths_transmission_compute");
-  double difference[3] = {0.0, 0.0, 0.0};
-  double fromPlain = 0.0;
-  for (std::size_t index = 0; index < fragment.rgba8.size(); ++index) {
-    if (index % 4 == 3) continue;
-    difference[index % 4] += std::abs(int(fragment.rgba8[index]) - int(compute.rgba8[index]));
-    fromPlain += std::abs(int(fragment.rgba8[index]) - int(plain.rgba8[index]));
-  }
-  const double pixels = double(kExtent.width) * kExtent.height;
-  for (int channel = 0; channel < 3; ++channel) {
-    EXPECT_LT(difference[channel] / pixels, 1.0) << "channel " << channel << ": mean |fragment - compute| in 1/255";
-  }
-  EXPECT_GT(fromPlain / (pixels * 3.0), 1.0) << "transmission should change the image";
-  std::printf("transmission: mean |fragment - compute| (1/255): %.4f %.4f %.4f; from the plain scene %.2f\n",
-              difference[0] / pixels, difference[1] / pixels, difference[2] / pixels, fromPlain / (pixels * 3.0));
+  expectBothPathsAgreeAndDifferFromThePlainScene(scene, "transmission");
 }
 
 // The background: the fragment path's skybox pass and the compute path's own background writes
