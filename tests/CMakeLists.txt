@@ -38,7 +38,14 @@ if(GPU_TEST_SOURCES)
     SALAMANDER_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
   # Note: gtest_discover_tests applies only the first item of this list (VK_DRIVER_FILES) to the discovered
   # tests; the profile, window and capture tests below get all of it.
-  gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gpu ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
+  # The Sample Viewer comparisons (Fidelity/*: still, material and animation references) share one environment
+  # baked with the viewer's filtering (fidelity_test.cpp's suite, ~3 s on lavapipe): they run as one ctest
+  # test, one process, so the bake is paid once instead of once per case; every other case is its own test.
+  gtest_discover_tests(gpu_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Fidelity/*"
+    PROPERTIES LABELS gpu ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
+  add_test(NAME fidelity_against_the_sample_viewer COMMAND gpu_tests --gtest_filter=Fidelity/*)
+  set_tests_properties(fidelity_against_the_sample_viewer PROPERTIES LABELS "gpu;fidelity" TIMEOUT 900
+    ENVIRONMENT "${GPU_TEST_ENVIRONMENT}")
   # The device profiles of src/gpu/device_features.h on this driver: Vulkan 1.2 + extensions, and that
   # without buffer device address (what RenderDoc presents on lavapipe). Pixel tests against the stored
   # references, the physics tests and synchronization validation, each profile in its own process.
