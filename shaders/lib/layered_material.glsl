@@ -12,7 +12,9 @@
 //   transmission (KHR_materials_transmission, _volume) the diffuse lobe mixed, by the transmission factor,
 //             with the light refracted through the surface: for the IBL the scene copy sampled along the
 //             refracted ray (lib/transmission.glsl fills transmittedLight; passes/transmission), for each
-//             light the Sample Viewer's mirrored-GGX lobe seen from the refracted ray's exit point.
+//             light the Sample Viewer's mirrored-GGX lobe seen from the refracted ray's exit point;
+//   iridescence (KHR_materials_iridescence, lib/iridescence.glsl) the thin film's Fresnel in place of the
+//             base Fresnel (dielectric and metal), mixed in by the iridescence factor.
 // Fragment shaders only. Needs lib/lighting.glsl (set 0, set 2) and lib/material.glsl (set 1); declares
 // set 3, the material's extension parameters and textures (shaders/shared/material_extension_types.h).
 #ifndef SALAMANDER_LAYERED_MATERIAL_GLSL
@@ -56,10 +58,14 @@ struct LayeredSurface {
   float dispersion;        // KHR_materials_dispersion (0: none)
   vec3 transmissionRay;    // world-space refracted ray through the thickness (lib/transmission.glsl)
   vec3 transmittedLight;   // the refracted view of the scene behind, already weighted (lib/transmission.glsl)
+  float iridescence;       // KHR_materials_iridescence factor * texture R (0: no film; lib/iridescence.glsl)
+  float iridescenceIor;
+  float iridescenceThickness;         // nanometres
+  vec3 iridescenceFresnelDielectric;  // the film's Fresnel towards v over f0Dielectric (evaluateIridescence)
+  vec3 iridescenceFresnelMetal;       // the same over the base colour
 };
 
-SlotCoordinate extensionCoordinate(MaterialExtensionData extensions, uint slot, MaterialCoordinates coordinates) {
-  TextureTransform transform = extensions.transforms[slot];
+SlotCoordinate transformedCoordinate(TextureTransform transform, MaterialCoordinates coordinates) {
   uint set = transform.row0.w > 0.5 ? 1u : 0u;
   mat2 linear = mat2(transform.row0.x, transform.row1.x, transform.row0.y, transform.row1.y);
   SlotCoordinate result;
@@ -70,9 +76,15 @@ SlotCoordinate extensionCoordinate(MaterialExtensionData extensions, uint slot, 
   return result;
 }
 
+SlotCoordinate extensionCoordinate(MaterialExtensionData extensions, uint slot, MaterialCoordinates coordinates) {
+  return transformedCoordinate(extensions.transforms[slot], coordinates);
+}
+
 vec4 sampleExtension(sampler2D image, MaterialExtensionData extensions, uint slot, MaterialCoordinates coordinates) {
   return sampleSlot(image, extensionCoordinate(extensions, slot, coordinates));
 }
+
+#include "lib/iridescence.glsl"
 
 // The surface of one fragment: the same normal, base colour, roughness, metallic, occlusion and emission as
 // the G-buffer's surfaceTexel() (lib/gbuffer_surface.glsl), plus the layers. `baseColor` is
@@ -170,6 +182,8 @@ LayeredSurface layeredSurface(MaterialData material, MaterialExtensionData exten
       }
     }
   }
+
+  readIridescence(surface, extensions, surfaceInput.coordinates);
 
   surface.sheenColor = vec3(0.0);
   surface.sheenRoughness = 0.0;
@@ -282,7 +296,10 @@ vec3 layeredLight(LayeredSurface surface, vec3 v, vec3 l, vec3 irradiance, float
   }
   vec3 specular =
       irradiance * NdotL * distributionGgx(NdotH, alpha) * visibilitySmithGgxCorrelated(NdotV, NdotL, alpha);
-  vec3 color = mix(mix(diffuse, specular, dielectricFresnel), metalFresnel * specular, surface.base.metallic);
+  vec3 dielectric = mix(diffuse, specular, dielectricFresnel);
+  vec3 metal = metalFresnel * specular;
+  mixIridescence(surface, diffuse, specular, dielectric, metal);
+  vec3 color = mix(dielectric, metal, surface.base.metallic);
   if (maxComponent(surface.sheenColor) > 0.0) {
     vec3 sheen = NdotL > 0.0 ? irradiance * NdotL * surface.sheenColor *
                                    distributionCharlie(surface.sheenRoughness, NdotH) *
@@ -336,6 +353,7 @@ vec3 layeredImageBasedLight(LayeredSurface surface, vec3 v, float clearcoatFresn
   vec3 dielectric = mix(diffuse, specularLight, layeredIblWeight(surface.f0Dielectric, surface.specularWeight, NdotV,
                                                                  roughness, fab));
   vec3 metal = specularLight * layeredIblWeight(surface.base.baseColor, 1.0, NdotV, roughness, fab);
+  mixIridescence(surface, diffuse, specularLight, dielectric, metal);
   vec3 color = mix(dielectric, metal, surface.base.metallic);
   if (maxComponent(surface.sheenColor) > 0.0) {
     // The Charlie-prefiltered cube, looked up along the reflection as the Sample Viewer does.
@@ -364,6 +382,7 @@ float layeredClearcoatFresnel(LayeredSurface surface, vec3 v) {
 // IBL and emission, or the unlit colour.
 vec3 shadeLayeredSurface(LayeredSurface surface, vec3 v, uint firstLight, uint lightCount) {
   if (surface.unlit) return surface.unlitColor;
+  evaluateIridescence(surface, v);
   float clearcoatFresnel = layeredClearcoatFresnel(surface, v);
   vec3 color = layeredImageBasedLight(surface, v, clearcoatFresnel);
   if ((frame.flags & kFlagSun) != 0u) {

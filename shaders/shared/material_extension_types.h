@@ -1,6 +1,6 @@
 // The KHR_materials_* parameters of the materials that use a shading extension, as the forward materials
 // pass (src/passes/forward_materials) and the forward blend pass read them: one MaterialExtensionData per
-// material table entry (same index as MaterialData), in set 3 with that material's nine extension
+// material table entry (same index as MaterialData), in set 3 with that material's eleven extension
 // textures (lavapipe has no descriptor indexing). Materials without any extension have flags 0 and are
 // never drawn by the forward materials pass.
 #ifndef SALAMANDER_MATERIAL_EXTENSION_TYPES_H
@@ -28,6 +28,11 @@ SHARED_CONST(uint, kExtensionTextureCount, 9u);
 // The sheen tables (upload/sheen_lut.h), the same image in every material's set: r the sheen lobe's
 // directional albedo E, g the Sample Viewer's Charlie split-sum term; x cos, y sheen roughness.
 SHARED_CONST(uint, kSheenLutBinding, 10u);
+// KHR_materials_iridescence's textures, after the sheen tables (extension texture slots 9 and 10: the
+// binding is slot + 2 from here on, upload::extensionTextureBinding).
+SHARED_CONST(uint, kIridescenceTextureBinding, 11u);           // R: iridescence factor
+SHARED_CONST(uint, kIridescenceThicknessTextureBinding, 12u);  // G: film thickness, minimum..maximum
+SHARED_CONST(uint, kIridescenceTextureCount, 2u);
 
 // Bits of MaterialExtensionData::flags: which extensions the material uses.
 SHARED_CONST(uint, kExtensionUnlit, 1u);
@@ -37,6 +42,7 @@ SHARED_CONST(uint, kExtensionSheen, 8u);
 // KHR_materials_transmission: drawn by the transmission pass (passes/transmission) after the scene copy.
 SHARED_CONST(uint, kExtensionTransmission, 16u);
 SHARED_CONST(uint, kExtensionVolume, 32u);  // KHR_materials_volume (with transmission)
+SHARED_CONST(uint, kExtensionIridescence, 64u);  // KHR_materials_iridescence (lib/iridescence.glsl)
 
 // Bits of MaterialExtensionData::textureFlags: bit (binding - 1) set = that texture is real, not the default.
 SHARED_CONST(uint, kHasSpecularTexture, 1u);
@@ -48,6 +54,8 @@ SHARED_CONST(uint, kHasSheenColorTexture, 32u);
 SHARED_CONST(uint, kHasSheenRoughnessTexture, 64u);
 SHARED_CONST(uint, kHasTransmissionTexture, 128u);
 SHARED_CONST(uint, kHasThicknessTexture, 256u);
+SHARED_CONST(uint, kHasIridescenceTexture, 512u);           // slot 9, binding 11
+SHARED_CONST(uint, kHasIridescenceThicknessTexture, 1024u); // slot 10, binding 12
 
 struct MaterialExtensionData {
   vec3 specularColorFactor;  // KHR_materials_specular (1,1,1 without)
@@ -69,14 +77,22 @@ struct MaterialExtensionData {
   uint padding1;
   uint padding2;
   TextureTransform transforms[9];  // per texture, binding - 1
+  // KHR_materials_iridescence (flags kExtensionIridescence): the thin film over the base layer.
+  float iridescenceFactor;            // [0, 1]
+  float iridescenceIor;               // >= 1 (1.3 without)
+  float iridescenceThicknessMinimum;  // nanometres, >= 0, <= maximum
+  float iridescenceThicknessMaximum;  // nanometres (the thickness without a thickness texture)
+  TextureTransform iridescenceTransforms[2];  // slots 9 (factor) and 10 (thickness)
 };
-SHARED_CHECK(MaterialExtensionData, 96 + 9 * 32);
+SHARED_CHECK(MaterialExtensionData, 96 + 9 * 32 + 16 + 2 * 32);
 SHARED_OFFSET(MaterialExtensionData, ior, 32);
 SHARED_OFFSET(MaterialExtensionData, flags, 48);
 SHARED_OFFSET(MaterialExtensionData, transmissionFactor, 56);
 SHARED_OFFSET(MaterialExtensionData, attenuationColor, 64);
 SHARED_OFFSET(MaterialExtensionData, dispersion, 80);
 SHARED_OFFSET(MaterialExtensionData, transforms, 96);
+SHARED_OFFSET(MaterialExtensionData, iridescenceFactor, 96 + 9 * 32);
+SHARED_OFFSET(MaterialExtensionData, iridescenceTransforms, 96 + 9 * 32 + 16);
 
 SHARED_END
 

@@ -153,7 +153,17 @@ struct MaterialExtensions {
   // KHR_materials_dispersion (meaningful with volume): the Abbe-number-based spread of the ior over the
   // colour channels, 20 / Abbe number; 0: none.
   float dispersion = 0.0f;                // >= 0
-  [[nodiscard]] bool any() const { return unlit || specular || clearcoat || sheen || transmission; }
+  // KHR_materials_iridescence: a thin film over the base layer whose interference (lib/iridescence.glsl)
+  // replaces the base Fresnel, mixed in by the factor. Thickness in nanometres: the maximum without a
+  // thickness texture, else minimum + (maximum - minimum) * texture G.
+  bool iridescence = false;
+  float iridescenceFactor = 0.0f;               // [0, 1]
+  float iridescenceIor = 1.3f;                  // >= 1
+  float iridescenceThicknessMinimum = 100.0f;   // >= 0, <= maximum
+  float iridescenceThicknessMaximum = 400.0f;   // >= 0
+  TextureSlot iridescenceTexture;               // R channel
+  TextureSlot iridescenceThicknessTexture;      // G channel
+  [[nodiscard]] bool any() const { return unlit || specular || clearcoat || sheen || transmission || iridescence; }
 };
 
 struct Material {
@@ -192,8 +202,9 @@ inline std::array<MaterialTextureSlot, 5> materialTextureSlots(const Material& m
 }
 
 // The extension texture slots in the order of their descriptor bindings in the extension set
-// (shaders/shared/material_extension_types.h), each with its colour space, as materialTextureSlots.
-inline std::array<MaterialTextureSlot, 9> extensionTextureSlots(const Material& material) {
+// (shaders/shared/material_extension_types.h), each with its colour space, as materialTextureSlots. Slots
+// 0..8 are bindings 1..9, the iridescence slots 9 and 10 bindings 11 and 12 (after the sheen tables).
+inline std::array<MaterialTextureSlot, 11> extensionTextureSlots(const Material& material) {
   const MaterialExtensions& e = material.extensions;
   return {{{&e.specularTexture, ColorSpace::Linear},
            {&e.specularColorTexture, ColorSpace::Srgb},
@@ -203,7 +214,9 @@ inline std::array<MaterialTextureSlot, 9> extensionTextureSlots(const Material& 
            {&e.sheenColorTexture, ColorSpace::Srgb},
            {&e.sheenRoughnessTexture, ColorSpace::Linear},
            {&e.transmissionTexture, ColorSpace::Linear},
-           {&e.thicknessTexture, ColorSpace::Linear}}};
+           {&e.thicknessTexture, ColorSpace::Linear},
+           {&e.iridescenceTexture, ColorSpace::Linear},
+           {&e.iridescenceThicknessTexture, ColorSpace::Linear}}};
 }
 
 // A triangle list inside the global vertex/index arrays. Indices are relative to vertexOffset.

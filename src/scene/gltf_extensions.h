@@ -52,6 +52,9 @@ inline constexpr std::array kGltfExtensions = {
                   "(passes/transmission)"},
     GltfExtension{"KHR_materials_dispersion", GltfExtensionSupport::Implemented,
                   "the ior spread over the colour channels of the refracted ray (passes/transmission)"},
+    GltfExtension{"KHR_materials_iridescence", GltfExtensionSupport::Implemented,
+                  "thin-film interference replacing the base Fresnel: factor, ior, thickness range, textures "
+                  "(lib/iridescence.glsl, passes/forward_materials, passes/transmission)"},
     GltfExtension{"KHR_materials_variants", GltfExtensionSupport::Implemented,
                   "material variants: --variant NAME gives the primitives that variant's materials, else the "
                   "defaults (scene/gltf_variants.cpp)"},

@@ -152,7 +152,9 @@ class MaterialConverter {
                              material.extensions.transmissionFactor, material.extensions.thicknessFactor,
                              material.extensions.attenuationColor.r, material.extensions.attenuationColor.g,
                              material.extensions.attenuationColor.b, material.extensions.attenuationDistance,
-                             material.extensions.dispersion};
+                             material.extensions.dispersion, material.extensions.iridescenceFactor,
+                             material.extensions.iridescenceIor, material.extensions.iridescenceThicknessMinimum,
+                             material.extensions.iridescenceThicknessMaximum};
     for (const float factor : factors) {
       if (!finite(factor)) return makeError("{}: a factor is not finite (or overflows a float)", what_);
     }
@@ -193,7 +195,8 @@ class MaterialConverter {
             clamped(value.b, 0.0f, maximum, key)};
   }
 
-  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission, _volume and _dispersion: factors
+  // KHR_materials_unlit, _ior, _specular, _clearcoat, _sheen, _transmission, _volume, _dispersion and
+  // _iridescence (readIridescence): factors
   // clamped to their ranges (with a warning), textures checked like the core slots (an index out of range fails
   // the load).
   Status readShadingExtensions(const tinygltf::Material& source, MaterialExtensions& out) {
@@ -256,7 +259,28 @@ class MaterialConverter {
         warnings_.add(fmt::format("{}: KHR_materials_dispersion without KHR_materials_volume has no effect", what_));
       }
     }
-    return success();
+    return readIridescence(source, out);
+  }
+
+  // KHR_materials_iridescence: factor in [0, 1], ior >= 1, thicknesses >= 0 and minimum <= maximum (a
+  // minimum above the maximum is lowered to it, with a warning).
+  Status readIridescence(const tinygltf::Material& source, MaterialExtensions& out) {
+    const tinygltf::Value* iridescence = extension(source.extensions, "KHR_materials_iridescence");
+    if (iridescence == nullptr) return success();
+    out.iridescence = true;
+    out.iridescenceFactor = factor(*iridescence, "iridescenceFactor", 0.0f, 0.0f, 1.0f);
+    out.iridescenceIor = factor(*iridescence, "iridescenceIor", 1.3f, 1.0f, kUnbounded);
+    out.iridescenceThicknessMinimum = factor(*iridescence, "iridescenceThicknessMinimum", 100.0f, 0.0f, kUnbounded);
+    out.iridescenceThicknessMaximum = factor(*iridescence, "iridescenceThicknessMaximum", 400.0f, 0.0f, kUnbounded);
+    if (out.iridescenceThicknessMinimum > out.iridescenceThicknessMaximum) {
+      warnings_.add(fmt::format("{}: iridescenceThicknessMinimum {} is above iridescenceThicknessMaximum {}; using {}",
+                                what_, out.iridescenceThicknessMinimum, out.iridescenceThicknessMaximum,
+                                out.iridescenceThicknessMaximum));
+      out.iridescenceThicknessMinimum = out.iridescenceThicknessMaximum;
+    }
+    SALAMANDER_TRY(valueSlot("iridescenceTexture", *iridescence, "iridescenceTexture", out.iridescenceTexture));
+    return valueSlot("iridescenceThicknessTexture", *iridescence, "iridescenceThicknessTexture",
+                     out.iridescenceThicknessTexture);
   }
 
   Status slot(const char* slotName, int textureIndex, int texCoord, const tinygltf::ExtensionMap& extensions,

@@ -166,13 +166,14 @@ Status uploadExtensions(gpu::GpuContext& context, gpu::Uploader& uploader,
     const auto slots = scene::extensionTextureSlots(material);
     for (std::uint32_t index = 0; index < slots.size(); ++index) {
       const bool srgb = slots[index].colorSpace == scene::ColorSpace::Srgb;
-      const std::uint32_t fallback = index + shared::kSpecularTextureBinding == shared::kClearcoatNormalTextureBinding
+      const std::uint32_t binding = extensionTextureBinding(index);
+      const std::uint32_t fallback = binding == shared::kClearcoatNormalTextureBinding
                                          ? defaults.flatNormal
                                          : (srgb ? defaults.whiteSrgb : defaults.whiteLinear);
       auto texture = textureFor(*slots[index].slot, srgb, fallback);
       if (!texture) return texture.error();
       const std::size_t sampler = texture->second < 0 ? 0 : static_cast<std::size_t>(texture->second) + 1;
-      writes.push_back(gpu::imageWrite(shared::kSpecularTextureBinding + index, scene.textures[texture->first].view(),
+      writes.push_back(gpu::imageWrite(binding, scene.textures[texture->first].view(),
                                        scene.samplers.at(sampler).get(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL));
     }
     writes.push_back(gpu::imageWrite(shared::kSheenLutBinding, sheenView, sheenSampler,

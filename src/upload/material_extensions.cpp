@@ -37,21 +37,38 @@ shared::MaterialExtensionData toExtensionData(const scene::Material& material,
       .padding0 = 0,
       .padding1 = 0,
       .padding2 = 0,
+      .iridescenceFactor = extensions.iridescenceFactor,
+      .iridescenceIor = extensions.iridescenceIor,
+      .iridescenceThicknessMinimum = extensions.iridescenceThicknessMinimum,
+      .iridescenceThicknessMaximum = extensions.iridescenceThicknessMaximum,
   };
+  if (extensions.iridescence) data.flags |= shared::kExtensionIridescence;
   const auto slots = scene::extensionTextureSlots(material);
+  constexpr std::size_t kFirstIridescenceSlot = shared::kExtensionTextureCount;  // transforms[9]
   for (std::size_t index = 0; index < slots.size(); ++index) {
-    data.transforms[index] = textureTransformData(*slots[index].slot, slotAnisotropy(*slots[index].slot));
+    const shared::TextureTransform transform =
+        textureTransformData(*slots[index].slot, slotAnisotropy(*slots[index].slot));
+    if (index < kFirstIridescenceSlot) {
+      data.transforms[index] = transform;
+    } else {
+      data.iridescenceTransforms[index - kFirstIridescenceSlot] = transform;
+    }
     if (slots[index].slot->texture >= 0) data.textureFlags |= 1u << index;
   }
   return data;
 }
 
+std::uint32_t extensionTextureBinding(std::uint32_t slot) {
+  return slot < shared::kExtensionTextureCount ? shared::kSpecularTextureBinding + slot
+                                               : shared::kIridescenceTextureBinding + (slot - shared::kExtensionTextureCount);
+}
+
 std::vector<gpu::BindingSlot> extensionSetBindings() {
   std::vector<gpu::BindingSlot> bindings = {
       {shared::kExtensionTableBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT}};
-  for (std::uint32_t texture = 0; texture < shared::kExtensionTextureCount; ++texture) {
-    bindings.push_back({shared::kSpecularTextureBinding + texture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                        VK_SHADER_STAGE_FRAGMENT_BIT});
+  for (std::uint32_t slot = 0; slot < shared::kExtensionTextureCount + shared::kIridescenceTextureCount; ++slot) {
+    bindings.push_back(
+        {extensionTextureBinding(slot), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});
   }
   bindings.push_back(
       {shared::kSheenLutBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT});

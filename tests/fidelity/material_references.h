@@ -48,6 +48,11 @@ inline const std::vector<MaterialReference>& materialReferences() {
       {"TransmissionRoughnessTest", "materials/TransmissionRoughnessTest/glTF-Binary/TransmissionRoughnessTest.glb", "",
        true},
       {"AttenuationTest", "materials/AttenuationTest/glTF-Binary/AttenuationTest.glb", "", true},
+      // KHR_materials_iridescence: an opaque film and one over transmission + volume (lib/iridescence.glsl).
+      {"IridescenceLamp", "materials/IridescenceLamp/glTF/IridescenceLamp.gltf", "", true},
+      // At 256x256 the lamp's films are small; tests/data has six iridescent spheres, made by
+      // tests/data/make_iridescence_test.py (dielectric and metal bases, films of 250, 450 and 700 nm).
+      {"IridescenceTest", "tests/data/IridescenceTest.glb"},
       // KHR_materials_dispersion: ../shared has no model with it (its README), so tests/data has one, made by
       // tests/data/make_dispersion_test.py (three glass spheres, dispersion 0, 8, 20, before an unlit
       // colour-ramp backdrop).

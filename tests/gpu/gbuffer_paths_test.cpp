@@ -139,6 +139,10 @@ TEST_F(GBufferPathsTest, TransmissionTest) {
 TEST_F(GBufferPathsTest, AttenuationTest) {
   checkAsset("materials/AttenuationTest/glTF-Binary/AttenuationTest.glb", "attenuation_test", std::nullopt, true);
 }
+// KHR_materials_iridescence: an opaque film (forward materials) and one over transmission + volume.
+TEST_F(GBufferPathsTest, IridescenceLamp) {
+  checkAsset("materials/IridescenceLamp/glTF/IridescenceLamp.gltf", "iridescence_lamp", std::nullopt, true);
+}
 TEST_F(GBufferPathsTest, UnlitTest) {
   checkAsset("materials/UnlitTest/glTF-Binary/UnlitTest.glb", "unlit_test", std::nullopt, true);
 }

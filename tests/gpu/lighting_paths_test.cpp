@@ -167,6 +167,25 @@ TEST_F(LightingPathsTest, TransmissionGivesTheSameImageOnBothPaths) {
   expectBothPathsAgreeAndDifferFromThePlainScene(scene, "transmission");
 }
 
+// KHR_materials_iridescence on the sphere grid (films of 200 to 700 nm, ior 1.3 and 1.8, on the metals and
+// the dielectrics alike), with the sun, shadows and the 64 extra lights: the forward materials pass
+// redraws them over either lighting path, so both paths give the same image.
+TEST_F(LightingPathsTest, IridescenceGivesTheSameImageOnBothPaths) {
+  scene::CpuScene scene = scene::makeDefaultScene();
+  std::size_t iridescent = 0;
+  for (std::size_t index = 0; index < scene.materials.size(); ++index) {
+    if (scene.materials[index].name.rfind("sphere", 0) != 0) continue;
+    scene::MaterialExtensions& extensions = scene.materials[index].extensions;
+    extensions.iridescence = true;
+    extensions.iridescenceFactor = 1.0f;
+    extensions.iridescenceIor = index % 2 == 0 ? 1.3f : 1.8f;
+    extensions.iridescenceThicknessMaximum = 200.0f + 100.0f * static_cast<float>(index % 6);
+    ++iridescent;
+  }
+  ASSERT_GT(iridescent, 0u);
+  expectBothPathsAgreeAndDifferFromThePlainScene(scene, "iridescence");
+}
+
 // The background: the fragment path's skybox pass and the compute path's own background writes
 // (lib/background.glsl) show the same sky, with the plain view ray and with the Sample Viewer's projection.
 TEST_F(LightingPathsTest, BothPathsShowTheSameBackground) {

@@ -153,7 +153,8 @@ TEST_F(SynchronizationValidationTest, AlphaBlendModeTest) {
 }
 
 TEST_F(SynchronizationValidationTest, MaterialExtensions) {
-  // KHR_materials_*: the forward materials pass and forward blend's layered pipeline have draws to record.
+  // KHR_materials_* (clearcoat, sheen, unlit, iridescence): the forward materials pass and forward blend's
+  // layered pipeline have draws to record.
   scene::CpuScene scene = scene::makeDefaultScene();
   for (std::size_t index = 0; index < scene.materials.size(); ++index) {
     scene::Material& material = scene.materials[index];
@@ -163,6 +164,8 @@ TEST_F(SynchronizationValidationTest, MaterialExtensions) {
     material.extensions.sheenColorFactor = glm::vec3(0.5f);
     material.extensions.sheenRoughnessFactor = 0.5f;
     material.extensions.unlit = index % 7 == 1;
+    material.extensions.iridescence = index % 5 == 2;  // set 3's iridescence bindings (11, 12)
+    material.extensions.iridescenceFactor = 1.0f;
     if (index % 4 == 3) {
       material.alphaMode = scene::AlphaMode::Blend;
       material.baseColorFactor.a = 0.5f;

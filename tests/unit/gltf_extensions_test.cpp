@@ -79,11 +79,11 @@ TEST(GltfExtensions, UnimplementedUsedExtensionsAreOneWarning) {
 TEST(GltfExtensions, UnimplementedRequiredExtensionsAreAnError) {
   const fs::path directory = test::scratchDirectory("salamander_extensions");
   Triangle file;
-  file.document["extensionsUsed"] = {"KHR_materials_iridescence", "KHR_texture_transform", "KHR_materials_anisotropy"};
-  file.document["extensionsRequired"] = {"KHR_materials_iridescence", "KHR_texture_transform", "KHR_materials_anisotropy"};
+  file.document["extensionsUsed"] = {"KHR_materials_diffuse_transmission", "KHR_texture_transform", "KHR_materials_anisotropy"};
+  file.document["extensionsRequired"] = {"KHR_materials_diffuse_transmission", "KHR_texture_transform", "KHR_materials_anisotropy"};
   const std::string message = expectError(file.write(directory));
   SALAMANDER_EXPECT_CONTAINS(message, "tri.gltf");
-  SALAMANDER_EXPECT_CONTAINS(message, "requires the extensions KHR_materials_iridescence, KHR_materials_anisotropy");
+  SALAMANDER_EXPECT_CONTAINS(message, "requires the extensions KHR_materials_diffuse_transmission, KHR_materials_anisotropy");
   SALAMANDER_EXPECT_CONTAINS(message, "does not implement");
 }
 

@@ -57,7 +57,8 @@ std::string allWarnings(const CpuScene& scene) {
 TEST(GltfMaterialExtensions, AreImplemented) {
   for (const char* name : {"KHR_materials_unlit", "KHR_materials_ior", "KHR_materials_specular",
                            "KHR_materials_clearcoat", "KHR_materials_sheen", "KHR_materials_variants",
-                           "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_dispersion"}) {
+                           "KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_dispersion",
+                           "KHR_materials_iridescence"}) {
     EXPECT_NE(findGltfExtension(name), nullptr) << name;
   }
 }
@@ -287,6 +288,69 @@ TEST(GltfMaterialExtensions, DispersionIsReadAndANegativeOneClamped) {
   SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "prism.gltf");
   SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "dispersion -3 is out of range [0, inf]; using 0");
   SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "KHR_materials_dispersion without KHR_materials_volume");
+}
+
+// --- KHR_materials_iridescence
+
+TEST(GltfMaterialExtensions, IridescenceIsReadWithItsDefaults) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({"KHR_materials_iridescence": {"iridescenceFactor": 0.5,
+    "iridescenceThicknessTexture": {"index": 0, "texCoord": 1}}})");
+  auto scene = loadGltf(writeTriangle(directory, extensions), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_TRUE(e.iridescence);
+  EXPECT_TRUE(e.any()) << "iridescence alone sends the material through the forward materials pass";
+  EXPECT_FLOAT_EQ(e.iridescenceFactor, 0.5f);
+  EXPECT_FLOAT_EQ(e.iridescenceIor, 1.3f);
+  EXPECT_FLOAT_EQ(e.iridescenceThicknessMinimum, 100.0f);
+  EXPECT_FLOAT_EQ(e.iridescenceThicknessMaximum, 400.0f);
+  EXPECT_EQ(e.iridescenceTexture.texture, -1);
+  EXPECT_EQ(e.iridescenceThicknessTexture.texture, 0);
+  EXPECT_EQ(e.iridescenceThicknessTexture.texCoord, 1);
+  // (The texture without an image warns; nothing about the extension may.)
+  EXPECT_EQ(allWarnings(*scene).find("'coated'"), std::string::npos) << allWarnings(*scene);
+}
+
+TEST(GltfMaterialExtensions, OutOfRangeIridescenceIsClampedWithAWarning) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  const Json extensions = Json::parse(R"({"KHR_materials_iridescence": {"iridescenceFactor": -0.5,
+    "iridescenceIor": 0.8, "iridescenceThicknessMinimum": 500, "iridescenceThicknessMaximum": 300}})");
+  auto scene = loadGltf(writeTriangle(directory, extensions, "bubble.gltf"), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  const MaterialExtensions& e = scene->materials[0].extensions;
+  EXPECT_FLOAT_EQ(e.iridescenceFactor, 0.0f);
+  EXPECT_FLOAT_EQ(e.iridescenceIor, 1.0f);
+  EXPECT_FLOAT_EQ(e.iridescenceThicknessMinimum, 300.0f) << "lowered to the maximum";
+  EXPECT_FLOAT_EQ(e.iridescenceThicknessMaximum, 300.0f);
+  const std::string warnings = allWarnings(*scene);
+  SALAMANDER_EXPECT_CONTAINS(warnings, "bubble.gltf");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "material 0 'coated': iridescenceFactor -0.5 is out of range [0, 1]; using 0");
+  SALAMANDER_EXPECT_CONTAINS(warnings, "iridescenceIor 0.8 is out of range [1, inf]; using 1");
+  SALAMANDER_EXPECT_CONTAINS(
+      warnings, "material 0 'coated': iridescenceThicknessMinimum 500 is above iridescenceThicknessMaximum 300; using 300");
+  const Json negative = Json::parse(R"({"KHR_materials_iridescence": {"iridescenceThicknessMaximum": -10}})");
+  scene = loadGltf(writeTriangle(directory, negative, "film.gltf"), uncached());
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  EXPECT_FLOAT_EQ(scene->materials[0].extensions.iridescenceThicknessMaximum, 0.0f);
+  EXPECT_FLOAT_EQ(scene->materials[0].extensions.iridescenceThicknessMinimum, 0.0f);
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "film.gltf");
+  SALAMANDER_EXPECT_CONTAINS(allWarnings(*scene), "iridescenceThicknessMaximum -10 is out of range [0, inf]; using 0");
+}
+
+TEST(GltfMaterialExtensions, AnIridescenceTextureBeyondTheTexturesFails) {
+  const fs::path directory = test::scratchDirectory("salamander_material_extensions");
+  for (const char* text : {R"({"KHR_materials_iridescence": {"iridescenceTexture": {"index": 4}}})",
+                           R"({"KHR_materials_iridescence": {"iridescenceThicknessTexture": {"index": 4}}})"}) {
+    auto scene = loadGltf(writeTriangle(directory, Json::parse(text), "beyond.gltf"), uncached());
+    ASSERT_FALSE(scene.ok()) << text;
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "beyond.gltf");
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "material 0 'coated'");
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, "texture 4 does not exist (1 textures)");
+    SALAMANDER_EXPECT_CONTAINS(scene.error().message, std::string(text).find("Thickness") != std::string::npos
+                                                          ? "iridescenceThicknessTexture"
+                                                          : "iridescenceTexture");
+  }
 }
 
 // --- KHR_materials_variants
